@@ -1,0 +1,3 @@
+//! Steps-per-second benchmark of every model and method (filled in with the core).
+
+fn main() {}
