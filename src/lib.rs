@@ -5,3 +5,15 @@
 
 #[cfg(target_arch = "wasm32")]
 pub mod web;
+
+pub mod error;
+pub mod models;
+pub mod params;
+pub mod simulation;
+pub mod steppers;
+pub mod trace;
+
+pub use error::SpringsError;
+pub use params::{Method, Model, Params, Stiffness, MAX_STEPS};
+pub use simulation::{Event, Sample, Simulation};
+pub use trace::{Column, Trace};

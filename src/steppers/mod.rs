@@ -1,0 +1,50 @@
+//! How to advance: the integration schemes, and the engines that pair a model with a scheme.
+//! A stepper only steps; it keeps its scratch buffers so a step allocates nothing.
+
+pub mod dopri;
+pub mod leapfrog;
+pub mod one_mass;
+pub mod rk4;
+
+use crate::error::SpringsError;
+use crate::models::OneMass;
+use crate::simulation::Sample;
+
+/// A one-mass scheme: advances the state (x, p, s) of `model` by exactly `h`.
+pub trait OneMassStepper<M: OneMass> {
+    /// One step of size h (an adaptive scheme may take internal sub-steps).
+    fn step(&mut self, model: &M, y: &mut [f64; 3], h: f64);
+}
+
+/// The few values the simulation watches after every step (speeds, positions, retarded times).
+#[derive(Debug, Clone, Copy, Default, PartialEq)]
+pub struct Watch {
+    /// Position of mass 1.
+    pub x1: f64,
+    /// Velocity of mass 1.
+    pub v1: f64,
+    /// Position of mass 2 (the wall, 0, for one-mass models).
+    pub x2: f64,
+    /// Velocity of mass 2.
+    pub v2: f64,
+    /// Retarded time of mass 1 (tau for one-mass models).
+    pub r1: f64,
+    /// Retarded time of mass 2 (tau for one-mass models).
+    pub r2: f64,
+}
+
+/// A model paired with a scheme, owning the state: what [`crate::simulation::Simulation`] drives.
+pub trait Engine {
+    /// Advances by exactly one fixed step dt.
+    fn step(&mut self) -> Result<(), SpringsError>;
+    /// Steps taken so far.
+    fn steps(&self) -> u64;
+    /// The current state, all columns.
+    fn sample(&self) -> Sample;
+    /// The values watched for events, cheaper than a full sample.
+    fn watch(&self) -> Watch;
+    /// The mass's proper time, for one-mass relativistic models.
+    fn proper_time(&self) -> Option<f64> {
+        None
+    }
+}
