@@ -1,0 +1,20 @@
+//! Analysis of oscillator runs and the analytic results they are checked against.
+//!
+//! Everything here is a pure function of numbers or slices: nothing depends on the
+//! simulation, so views, the CLI and tests can use it on any recorded trace.
+//!
+//! - [`exact`]: exact periods (quadrature and elliptic integrals) of the models without delay.
+//! - [`quadrature`]: Gauss–Legendre rules used by `exact` and `prediction`.
+//! - [`crossings`]: zero crossings, turning points, half-periods and the amplitude envelope.
+//! - [`spectrum`]: windowed power spectrum of a sampled position and its peak frequency.
+//! - [`growth`]: the first-order growth law of the delayed (Newtonian) model.
+//! - [`prediction`]: chapter 3's period predictions for the combined model.
+//! - [`units`]: conversion of nondimensional values to SI for a chosen mass and spring.
+
+// pub mod crossings;
+pub mod exact;
+// pub mod growth;
+// pub mod prediction;
+pub mod quadrature;
+// pub mod spectrum;
+// pub mod units;
