@@ -11,7 +11,7 @@
 //! - [`prediction`]: chapter 3's period predictions for the combined model.
 //! - [`units`]: conversion of nondimensional values to SI for a chosen mass and spring.
 
-// pub mod crossings;
+pub mod crossings;
 pub mod exact;
 // pub mod growth;
 // pub mod prediction;
