@@ -1,0 +1,47 @@
+# Relativistic Springs: build, serve and test. `make help` lists the targets.
+.PHONY: help setup setup-build dist serve test test-native test-wasm test-e2e bench figures clean
+
+PORT ?= 8000
+# The wasm-bindgen-test suites: every tests/web*.rs file.
+WASM_TESTS := $(foreach t,$(basename $(notdir $(wildcard tests/web*.rs))),--test $(t))
+
+help:
+	@echo "make serve   build the site and serve it at http://127.0.0.1:$(PORT)/"
+	@echo "make test    every test: native, wasm in headless Chromium, end-to-end"
+	@echo "make dist    the deployable static site in dist/"
+	@echo "make bench   the native benchmark (steps per second)"
+	@echo "make figures the thesis figures as CSV and SVG in target/figures/"
+
+setup-build:
+	@scripts/setup.sh build
+
+setup:
+	@scripts/setup.sh test
+
+dist: setup-build
+	@scripts/build-dist.sh
+
+serve: dist
+	@node scripts/serve.mjs dist $(PORT)
+
+test: setup
+	@scripts/test-all.sh
+
+test-native:
+	cargo test
+
+test-wasm: setup
+	wasm-pack test --headless --chrome -- $(WASM_TESTS)
+
+test-e2e: dist setup
+	node --test --test-concurrency=1 tests/e2e/
+
+bench:
+	cargo bench --bench steps
+
+figures:
+	cargo run --release --bin springs -- figures --out target/figures
+
+clean:
+	cargo clean
+	rm -rf dist pkg

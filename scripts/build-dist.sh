@@ -1,0 +1,26 @@
+#!/usr/bin/env bash
+# Builds the deployable static site in dist/: index.html, www/ (JS, CSS, icon), pkg/ (JS glue and
+# the release .wasm, optimised by binaryen's wasm-opt from npm). Every URL in it is relative.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+
+crate=relativistic_springs
+cargo build --lib --release --target wasm32-unknown-unknown
+rm -rf target/wasm-bindgen dist
+wasm-bindgen --target web --no-typescript --out-dir target/wasm-bindgen \
+  "target/wasm32-unknown-unknown/release/$crate.wasm"
+
+mkdir -p dist/pkg
+cp target/wasm-bindgen/$crate.js dist/pkg/
+node_modules/binaryen/bin/wasm-opt -O3 \
+  --enable-bulk-memory --enable-nontrapping-float-to-int --enable-reference-types \
+  --enable-sign-ext --enable-mutable-globals \
+  "target/wasm-bindgen/${crate}_bg.wasm" -o "dist/pkg/${crate}_bg.wasm"
+cp index.html dist/
+cp -r www dist/www
+# Optional extra build steps (the single-file build, say) live in scripts/dist.d/.
+for step in scripts/dist.d/*.sh; do [ -e "$step" ] && bash "$step"; done
+
+wasm_bytes=$(wc -c < "dist/pkg/${crate}_bg.wasm")
+gz_bytes=$(gzip -9 -c "dist/pkg/${crate}_bg.wasm" | wc -c)
+echo "dist: built dist/ (wasm ${wasm_bytes} bytes, ${gz_bytes} gzipped)"

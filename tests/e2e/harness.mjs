@@ -1,0 +1,78 @@
+// Shared end-to-end test helpers: serve dist/ on 127.0.0.1, drive Debian's Chromium with
+// playwright-core, and record everything a test must check on every page: console errors and
+// warnings, uncaught exceptions, and requests that leave the origin.
+import { chromium } from 'playwright-core';
+import { mkdir } from 'node:fs/promises';
+import { serve } from '../../scripts/serve.mjs';
+
+export const SCREENSHOTS = 'target/e2e';
+
+const CHROMIUM_ARGS = [
+  '--headless', '--no-sandbox', '--disable-gpu', '--disable-quic', '--no-first-run',
+  '--disable-background-networking', '--disable-component-update', '--disable-sync',
+];
+
+/** Starts the static server on a free port and the browser; `close()` stops both. */
+export async function startSite(dir = 'dist', prefix = '/') {
+  const server = await serve(dir, 0, prefix);
+  const origin = `http://127.0.0.1:${server.address().port}`;
+  const browser = await chromium.launch({ executablePath: '/usr/bin/chromium', args: CHROMIUM_ARGS });
+  await mkdir(SCREENSHOTS, { recursive: true });
+  return {
+    origin,
+    browser,
+    async close() {
+      await browser.close();
+      await new Promise((ok) => server.close(ok));
+    },
+  };
+}
+
+/**
+ * Opens `url` in a new page and returns it with `problems`: every console error or warning,
+ * page error and off-origin request seen so far. Any request to another host is aborted.
+ */
+export async function openPage(browser, url, { viewport = { width: 1200, height: 900 }, origin } = {}) {
+  const context = await browser.newContext({ viewport });
+  const page = await context.newPage();
+  const problems = [];
+  const home = origin ?? new URL(url).origin;
+  page.on('console', (msg) => {
+    if (msg.type() === 'error' || msg.type() === 'warning') problems.push(`console ${msg.type()}: ${msg.text()}`);
+  });
+  page.on('pageerror', (err) => problems.push(`page error: ${err.message}`));
+  await context.route('**/*', (route) => {
+    const target = route.request().url();
+    if (target.startsWith('data:') || target.startsWith('blob:') || target.startsWith(home + '/') || target === home) {
+      return route.continue();
+    }
+    problems.push(`request left the origin: ${target}`);
+    return route.abort();
+  });
+  await page.goto(url);
+  return { page, problems, context };
+}
+
+/** Waits until the page's script has started the wasm module (it sets body[data-ready]). */
+export async function waitReady(page, timeout = 20000) {
+  await page.waitForSelector('body[data-ready]', { timeout });
+}
+
+/**
+ * For every visible canvas, whether its pixels are more than one colour.
+ * Returns [{id, width, height, drawn}].
+ */
+export async function canvasReport(page) {
+  return page.$$eval('canvas', (canvases) =>
+    canvases
+      .filter((c) => c.offsetParent !== null && c.width > 0 && c.height > 0)
+      .map((c) => {
+        const data = c.getContext('2d').getImageData(0, 0, c.width, c.height).data;
+        let drawn = false;
+        for (let i = 4; i < data.length && !drawn; i += 4) {
+          if (data[i] !== data[0] || data[i + 1] !== data[1] || data[i + 2] !== data[2] || data[i + 3] !== data[3]) drawn = true;
+        }
+        return { id: c.id || c.className || '(canvas)', width: c.width, height: c.height, drawn };
+      }),
+  );
+}
