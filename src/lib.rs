@@ -6,6 +6,7 @@
 #[cfg(target_arch = "wasm32")]
 pub mod web;
 
+pub mod analysis;
 pub mod error;
 pub mod models;
 pub mod params;
