@@ -8,8 +8,10 @@ pub mod web;
 
 pub mod analysis;
 pub mod error;
+pub mod history;
 pub mod models;
 pub mod params;
+pub mod retarded;
 pub mod simulation;
 pub mod steppers;
 pub mod trace;

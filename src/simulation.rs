@@ -2,12 +2,16 @@
 //! with the events a reader should be told about (light speed passed, far lookbacks).
 
 use crate::error::SpringsError;
-use crate::models::{Classical, Relativistic};
+use crate::models::{Classical, Combined, Delayed, Relativistic};
 use crate::params::{Method, Model, Params, MAX_STEPS};
+use crate::steppers::bisect_while::NeighbourCheck;
 use crate::steppers::dopri::Dopri;
 use crate::steppers::leapfrog::Leapfrog;
+use crate::steppers::momentum_verlet::MomentumVerlet;
 use crate::steppers::one_mass::OneMassEngine;
 use crate::steppers::rk4::Rk4;
+use crate::steppers::rk4_retarded::RetardedRk4;
+use crate::steppers::thesis_verlet::ThesisVerlet;
 use crate::steppers::{Engine, Watch};
 
 /// Most events kept; later ones are counted in [`Simulation::events_dropped`].
@@ -258,15 +262,25 @@ fn build_engine(params: &Params) -> Result<Box<dyn Engine>, SpringsError> {
             };
             one_mass(model, method, a, v, dt, true)
         }
-        Model::Delayed | Model::Combined => {
-            return Err(SpringsError::UnsupportedMethod {
-                model: params.model.as_str(),
-                method: params.method.as_str(),
-                allowed: "none yet (two-mass models are being built)",
-            })
-        }
+        Model::Delayed | Model::Combined => two_mass(params, method),
     };
     Ok(engine)
+}
+
+fn two_mass(params: &Params, method: Method) -> Box<dyn Engine> {
+    let m1 = (params.a, params.v1);
+    let m2 = (params.release_x2(), params.v2);
+    let dt = params.dt;
+    let check = NeighbourCheck::AsPrinted;
+    let combined = Combined {
+        stiffness: params.stiffness,
+    };
+    match (params.model, method) {
+        (Model::Delayed, Method::Thesis) => Box::new(ThesisVerlet::new(m1, m2, dt, check)),
+        (Model::Delayed, _) => Box::new(RetardedRk4::new(Delayed, m1, m2, dt)),
+        (_, Method::Thesis) => Box::new(MomentumVerlet::new(combined, m1, m2, dt, check)),
+        _ => Box::new(RetardedRk4::new(combined, m1, m2, dt)),
+    }
 }
 
 fn one_mass<M: crate::models::OneMass + 'static>(

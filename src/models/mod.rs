@@ -14,7 +14,7 @@ pub use relativistic::Relativistic;
 /// gamma = sqrt(1 + p^2) for a unit mass with momentum p (c = 1).
 #[inline]
 pub fn gamma_of_momentum(p: f64) -> f64 {
-    p.mul_add(p, 1.0).sqrt()
+    (1.0 + p * p).sqrt()
 }
 
 /// p = v / sqrt(1 - v^2), the relativistic momentum of a unit mass at speed v (|v| < 1).

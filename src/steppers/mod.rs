@@ -1,10 +1,15 @@
 //! How to advance: the integration schemes, and the engines that pair a model with a scheme.
 //! A stepper only steps; it keeps its scratch buffers so a step allocates nothing.
 
+pub mod bisect_while;
 pub mod dopri;
+pub mod grid_history;
 pub mod leapfrog;
+pub mod momentum_verlet;
 pub mod one_mass;
 pub mod rk4;
+pub mod rk4_retarded;
+pub mod thesis_verlet;
 
 use crate::error::SpringsError;
 use crate::models::OneMass;

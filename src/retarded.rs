@@ -1,0 +1,243 @@
+//! The retarded time: solving r = t - |x_test(t) - x_source(r)| on the source's interpolated
+//! history, to near machine precision, in O(1) per solve from a good guess.
+
+use crate::history::{History, Point};
+
+/// A solved retarded time with what the force and the next guess need.
+#[derive(Debug, Clone, Copy, Default, PartialEq)]
+pub struct Root {
+    /// The retarded time r <= t.
+    pub r: f64,
+    /// The source's interpolated position, velocity and acceleration at r.
+    pub source: Point,
+    /// sign(x_test - x_source(r)).
+    pub sigma: f64,
+}
+
+impl Root {
+    /// dr/dx_test at fixed t: how the root moves when the test position moves by one unit.
+    #[inline]
+    pub fn dr_dx(&self) -> f64 {
+        -self.sigma / (1.0 - self.sigma * self.source.v)
+    }
+
+    /// dr/dt along a trajectory whose test mass moves at `v_test`.
+    #[inline]
+    pub fn dr_dt(&self, v_test: f64) -> f64 {
+        (1.0 - self.sigma * v_test) / (1.0 - self.sigma * self.source.v)
+    }
+}
+
+/// g(s) = t - s - |x_test - x_src(s)|, decreasing in s while the source is slower than light.
+#[inline(always)]
+fn residual(src: &History, t: f64, x_test: f64, s: f64) -> (f64, Point, f64) {
+    let p = src.eval(s);
+    let d = x_test - p.x;
+    (t - s - d.abs(), p, if d < 0.0 { -1.0 } else { 1.0 })
+}
+
+/// The retarded time nearest the present for a test mass at `x_test` at time `t`, searching from
+/// `guess` (the previous solution, extrapolated).
+///
+/// While the source is slower than light, g is strictly decreasing so the root is unique and a
+/// safeguarded Newton iteration from the guess finds it in one or two evaluations. If the source
+/// passed light speed after the root found, other roots may lie nearer the present; the thesis
+/// takes the one nearest the present, and so does [`nearest_root`], scanning back from t.
+pub fn retarded_time(src: &History, t: f64, x_test: f64, guess: f64) -> Root {
+    let root = newton_root(src, t, x_test, guess);
+    if src.last_superluminal() >= root.r - src.spacing() {
+        nearest_root(src, t, x_test)
+    } else {
+        root
+    }
+}
+
+fn tolerance(t: f64) -> f64 {
+    2.0 * f64::EPSILON * t.abs().max(1.0)
+}
+
+fn newton_root(src: &History, t: f64, x_test: f64, guess: f64) -> Root {
+    let tol = tolerance(t);
+    let mut s = if guess.is_finite() { guess.min(t) } else { t };
+    let (mut g, mut p, mut sigma) = residual(src, t, x_test, s);
+    let (mut lo, mut hi) = (f64::NEG_INFINITY, t);
+    if g > 0.0 {
+        lo = s;
+    } else {
+        hi = s;
+    }
+    for _ in 0..100 {
+        if g == 0.0 {
+            break;
+        }
+        let slope = -1.0 + sigma * p.v;
+        let mut next = s - g / slope;
+        let step = next - s;
+        let newton_ok = slope < -1e-6 && ((next > lo && next < hi) || step.abs() <= tol);
+        if newton_ok {
+            // Quadratic convergence: the error after this step is about |g''/2g'| step^2.
+            let small = 0.5 * p.a.abs() * step * step <= tol * -slope;
+            if small && step.abs() <= 1e-4 * (1.0 + s.abs()) {
+                let x = p.x + step * (p.v + 0.5 * step * p.a);
+                let v = p.v + step * p.a;
+                return Root {
+                    r: next,
+                    source: Point { x, v, a: p.a },
+                    sigma,
+                };
+            }
+        } else if lo.is_finite() {
+            next = 0.5 * (lo + hi);
+        } else {
+            // No lower bracket yet: step back by the residual (at least), doubling each time.
+            next = hi - 2.0 * (hi - s).max(-g).max(src.spacing());
+        }
+        s = next;
+        (g, p, sigma) = residual(src, t, x_test, s);
+        if g > 0.0 {
+            lo = s;
+        } else {
+            hi = s;
+        }
+        if hi - lo <= tol {
+            break;
+        }
+    }
+    Root {
+        r: s,
+        source: p,
+        sigma,
+    }
+}
+
+/// The largest root r <= t, found by stepping back from t in safe strides: g changes at most
+/// at rate L = 1 + 1.5 max|v_source| (the 1.5 covers the interpolant's overshoot), so from a
+/// point with g = -D < 0 no root lies within D / L; the first point with g > 0 brackets the root
+/// nearest the present, which bisection then pins down. Used only once light speed was passed;
+/// a root older than the kept history is clamped to the oldest node.
+pub fn nearest_root(src: &History, t: f64, x_test: f64) -> Root {
+    let h = src.spacing();
+    let lipschitz = 1.0 + 1.5 * src.max_abs_v();
+    let oldest = if src.first() == 0 {
+        f64::NEG_INFINITY
+    } else {
+        src.first() as f64 * h
+    };
+    let (mut hi, mut g) = (t, residual(src, t, x_test, t).0);
+    for _ in 0..10_000_000 {
+        if g == 0.0 {
+            break;
+        }
+        let stride = (g.abs() / lipschitz).max(h / 64.0);
+        let lo = (hi - stride).max(oldest);
+        let g_lo = residual(src, t, x_test, lo).0;
+        if g_lo > 0.0 {
+            return bisect(src, t, x_test, lo, hi);
+        }
+        if lo <= oldest {
+            break;
+        }
+        (hi, g) = (lo, g_lo);
+    }
+    let (_, p, sigma) = residual(src, t, x_test, hi);
+    Root {
+        r: hi,
+        source: p,
+        sigma,
+    }
+}
+
+fn bisect(src: &History, t: f64, x_test: f64, mut lo: f64, mut hi: f64) -> Root {
+    let tol = tolerance(t);
+    let mut best = residual(src, t, x_test, hi);
+    let mut r = hi;
+    for _ in 0..200 {
+        if hi - lo <= tol {
+            break;
+        }
+        let mid = 0.5 * (lo + hi);
+        let here = residual(src, t, x_test, mid);
+        if here.0 > 0.0 {
+            lo = mid;
+        } else {
+            hi = mid;
+            best = here;
+            r = mid;
+        }
+    }
+    Root {
+        r,
+        source: best.1,
+        sigma: best.2,
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn oscillating_source(h: f64, n: u64, amp: f64) -> History {
+        let mut hist = History::new(h, -amp, 0.0);
+        for k in 1..=n {
+            let s = k as f64 * h;
+            hist.push(-amp * s.cos(), amp * s.sin()).expect("room");
+        }
+        hist
+    }
+
+    #[test]
+    fn solves_to_machine_precision_from_any_guess() {
+        let hist = oscillating_source(0.01, 2000, 0.4);
+        let (t, x) = (15.0, 0.3);
+        let exact = {
+            // Independent: bisection on the exact source x = -0.4 cos s.
+            let f = |s: f64| t - s - (x + 0.4 * s.cos()).abs();
+            let (mut lo, mut hi) = (t - 2.0, t);
+            for _ in 0..200 {
+                let m = 0.5 * (lo + hi);
+                if f(m) > 0.0 {
+                    lo = m
+                } else {
+                    hi = m
+                }
+            }
+            lo
+        };
+        for guess in [exact, exact + 1e-6, exact - 0.3, t, 0.0, f64::NAN] {
+            let root = retarded_time(&hist, t, x, guess);
+            let g = t - root.r - (x - root.source.x).abs();
+            assert!(g.abs() < 1e-14, "guess {guess}: residual {g}");
+            // The interpolant differs from the cosine by O(h^4).
+            assert!((root.r - exact).abs() < 1e-8, "{} vs {exact}", root.r);
+        }
+    }
+
+    #[test]
+    fn takes_the_root_nearest_the_present_past_light_speed() {
+        // A source that moved at speed 3 for a while: g has several roots; take the largest.
+        let h = 0.001;
+        let mut hist = History::new(h, 0.0, 0.0);
+        let path = |s: f64| {
+            if s < 1.0 {
+                3.0 * s
+            } else {
+                3.0 - 3.0 * (s - 1.0)
+            }
+        };
+        let speed = |s: f64| if s < 1.0 { 3.0 } else { -3.0 };
+        for k in 1..=1900u64 {
+            let s = k as f64 * h;
+            hist.push(path(s), speed(s)).expect("room");
+        }
+        let (t, x) = (1.9, 1.5);
+        let root = retarded_time(&hist, t, x, 0.2);
+        let g = |s: f64| t - s - (x - path(s)).abs();
+        assert!(g(root.r).abs() < 1e-9, "{}", g(root.r));
+        // No other root between it and the present.
+        let mut s = root.r + 1e-4;
+        while s < t {
+            assert!(g(s) < 0.0, "root nearer the present at {s}");
+            s += 1e-4;
+        }
+    }
+}

@@ -1,0 +1,110 @@
+//! One mass's positions on the fixed grid, as the thesis schemes store them, in a ring buffer.
+
+use crate::error::SpringsError;
+use crate::history::MAX_HISTORY_POINTS;
+
+/// Positions x_k at tau = k dt for k in `first..=last`, plus the release position x_0 always.
+#[derive(Debug, Clone)]
+pub struct GridHistory {
+    x: Vec<f64>,
+    mask: usize,
+    first: u64,
+    len: u64,
+    x0: f64,
+    max_abs: f64,
+}
+
+impl GridHistory {
+    /// A history holding x_0 only.
+    pub fn new(x0: f64) -> GridHistory {
+        let mut x = vec![0.0; 1024];
+        x[0] = x0;
+        GridHistory {
+            x,
+            mask: 1023,
+            first: 0,
+            len: 1,
+            x0,
+            max_abs: x0.abs(),
+        }
+    }
+
+    /// Index of the newest position.
+    #[inline]
+    pub fn last(&self) -> u64 {
+        self.first + self.len - 1
+    }
+
+    /// Index of the oldest position kept (x_0 is kept in any case).
+    #[inline]
+    pub fn first(&self) -> u64 {
+        self.first
+    }
+
+    /// Largest |x| over the run.
+    #[inline]
+    pub fn max_abs(&self) -> f64 {
+        self.max_abs
+    }
+
+    /// Number of positions kept.
+    pub fn len(&self) -> usize {
+        self.len as usize
+    }
+
+    /// Always false: x_0 is always there.
+    pub fn is_empty(&self) -> bool {
+        false
+    }
+
+    /// x_k, for a kept k or k = 0; `None` for a forgotten index.
+    #[inline]
+    pub fn get(&self, k: u64) -> Option<f64> {
+        if k >= self.first && k <= self.last() {
+            Some(self.x[k as usize & self.mask])
+        } else if k == 0 {
+            Some(self.x0)
+        } else {
+            None
+        }
+    }
+
+    /// The newest position.
+    #[inline]
+    pub fn newest(&self) -> f64 {
+        self.x[self.last() as usize & self.mask]
+    }
+
+    /// Appends x at index last + 1.
+    pub fn push(&mut self, x: f64) -> Result<(), SpringsError> {
+        if self.len as usize == self.x.len() {
+            let old = self.x.len();
+            if old >= MAX_HISTORY_POINTS {
+                return Err(SpringsError::HistoryOverflow {
+                    tau: f64::NAN,
+                    points: old + 1,
+                });
+            }
+            let mut grown = vec![0.0; 2 * old];
+            for k in self.first..=self.last() {
+                grown[k as usize & (2 * old - 1)] = self.x[k as usize & self.mask];
+            }
+            self.x = grown;
+            self.mask = 2 * old - 1;
+        }
+        let k = self.last() + 1;
+        self.x[k as usize & self.mask] = x;
+        self.len += 1;
+        self.max_abs = self.max_abs.max(x.abs());
+        Ok(())
+    }
+
+    /// Forgets positions older than index k (the newest two stay).
+    pub fn forget_before(&mut self, k: u64) {
+        let k = k.min(self.last().saturating_sub(1));
+        if k > self.first {
+            self.len -= k - self.first;
+            self.first = k;
+        }
+    }
+}

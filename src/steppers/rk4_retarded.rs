@@ -1,0 +1,260 @@
+//! RK4 with Hermite history for the two-mass models with a retarded force: fourth order,
+//! including the steps where the delay vanishes and where the news of the release arrives.
+
+use super::{Engine, Watch};
+use crate::error::SpringsError;
+use crate::history::{hermite, hermite_zero, History};
+use crate::models::TwoMass;
+use crate::retarded::{retarded_time, Root};
+use crate::simulation::Sample;
+
+/// Nodes of history kept behind the oldest retarded time still in use.
+const KEEP_BEHIND: u64 = 8;
+
+/// Classical RK4 on (x1, p1, x2, p2) with each mass's history stored at the grid points and
+/// interpolated by cubic Hermite polynomials; every stage solves both retarded times on them.
+///
+/// The right-hand side is not smooth everywhere, and a step straddling a break would cost
+/// orders: where the masses meet, r = tau and sign(x1 - x2(r)) flips, so the force has a kink;
+/// where r_i passes 0 the source's acceleration jumps (release from uniform motion). Such a step
+/// is first taken as is, the break located on the Hermite dense output of that trial step, and
+/// the step redone in pieces that end at the breaks. A retarded time inside the step being
+/// taken uses the last history segment extrapolated, accurate to O(h^4).
+#[derive(Debug, Clone)]
+pub struct RetardedRk4<M> {
+    model: M,
+    h: f64,
+    steps: u64,
+    y: [f64; 4],
+    /// Velocities of the current state.
+    v: [f64; 2],
+    hist: [History; 2],
+    roots: [Root; 2],
+    released: [bool; 2],
+    release_x: [f64; 2],
+    fast: bool,
+    /// Steps that had to be split at a break (diagnostic).
+    pub split_steps: u64,
+}
+
+/// End state of one RK4 step and the last stage's roots and positions (for the next guesses).
+struct StepOut {
+    y: [f64; 4],
+    roots4: [Root; 2],
+    x4: [f64; 2],
+}
+
+impl<M: TwoMass> RetardedRk4<M> {
+    /// Releases mass 1 at (x1, v1) and mass 2 at (x2, v2), histories in uniform motion before.
+    pub fn new(model: M, (x1, v1): (f64, f64), (x2, v2): (f64, f64), h: f64) -> Self {
+        let y = [x1, model.momentum(v1), x2, model.momentum(v2)];
+        let hist = [History::new(h, x1, v1), History::new(h, x2, v2)];
+        let mut e = RetardedRk4 {
+            model,
+            h,
+            steps: 0,
+            y,
+            v: [v1, v2],
+            hist,
+            roots: [Root::default(); 2],
+            released: [false; 2],
+            release_x: [x1, x2],
+            fast: v1.abs() >= 1.0 || v2.abs() >= 1.0,
+            split_steps: 0,
+        };
+        // Guess from the instantaneous light travel time.
+        let guess = [-(x1 - x2).abs(), -(x1 - x2).abs()];
+        e.roots = e.solve(0.0, &y, guess);
+        e.released = [e.roots[0].r >= 0.0, e.roots[1].r >= 0.0];
+        e
+    }
+
+    /// Retarded roots of both masses at time t for state y: r1 on mass 2's history, r2 on 1's.
+    #[inline]
+    fn solve(&self, t: f64, y: &[f64; 4], guess: [f64; 2]) -> [Root; 2] {
+        [
+            retarded_time(&self.hist[1], t, y[0], guess[0]),
+            retarded_time(&self.hist[0], t, y[2], guess[1]),
+        ]
+    }
+
+    #[inline]
+    fn derivs(&self, y: &[f64; 4], roots: &[Root; 2]) -> [f64; 4] {
+        let m = &self.model;
+        [
+            m.velocity(y[1]),
+            m.force(y[0], y[1], roots[0].source.x),
+            m.velocity(y[3]),
+            m.force(y[2], y[3], roots[1].source.x),
+        ]
+    }
+
+    /// One RK4 step of size hh from (t0, y0) whose roots at t0 are `r0`.
+    fn rk4(&self, t0: f64, y0: &[f64; 4], hh: f64, r0: &[Root; 2]) -> StepOut {
+        let add = |k: &[f64; 4], c: f64| std::array::from_fn::<f64, 4, _>(|i| y0[i] + c * k[i]);
+        let k1 = self.derivs(y0, r0);
+        let v0 = [k1[0], k1[2]];
+        let y2 = add(&k1, 0.5 * hh);
+        let g2 = [0, 1].map(|i| r0[i].r + 0.5 * hh * r0[i].dr_dt(v0[i]));
+        let r2 = self.solve(t0 + 0.5 * hh, &y2, g2);
+        let k2 = self.derivs(&y2, &r2);
+        let y3 = add(&k2, 0.5 * hh);
+        let g3 = [0, 1].map(|i| r2[i].r + r2[i].dr_dx() * (y3[2 * i] - y2[2 * i]));
+        let r3 = self.solve(t0 + 0.5 * hh, &y3, g3);
+        let k3 = self.derivs(&y3, &r3);
+        let y4 = add(&k3, hh);
+        let v3 = [k3[0], k3[2]];
+        let g4 = [0, 1].map(|i| r0[i].r + hh * r3[i].dr_dt(v3[i]));
+        let r4 = self.solve(t0 + hh, &y4, g4);
+        let k4 = self.derivs(&y4, &r4);
+        let y = std::array::from_fn(|i| y0[i] + hh / 6.0 * (k1[i] + 2.0 * (k2[i] + k3[i]) + k4[i]));
+        StepOut {
+            y,
+            roots4: r4,
+            x4: [y4[0], y4[2]],
+        }
+    }
+
+    /// Guesses for roots at the end of a step from its last stage, moved to the end positions.
+    fn end_guess(out: &StepOut) -> [f64; 2] {
+        [0, 1].map(|i| out.roots4[i].r + out.roots4[i].dr_dx() * (out.y[2 * i] - out.x4[i]))
+    }
+
+    /// Times strictly inside (t0, t0 + h) where the right-hand side breaks, from the trial step.
+    fn breaks(&self, t0: f64, y0: &[f64; 4], y1: &[f64; 4]) -> ([f64; 3], usize) {
+        let h = self.h;
+        let mut out = [0.0; 3];
+        let mut n = 0;
+        let (d0, d1) = (y0[0] - y0[2], y1[0] - y1[2]);
+        let meet = d0 * d1 < 0.0;
+        if !meet && self.released == [true, true] {
+            return (out, 0);
+        }
+        let m = &self.model;
+        let v0 = self.v;
+        let v1 = [m.velocity(y1[1]), m.velocity(y1[3])];
+        if meet {
+            out[n] = hermite_zero(d0, d1, v0[0] - v0[1], v1[0] - v1[1], h);
+            n += 1;
+        }
+        for i in 0..2 {
+            if self.released[i] {
+                continue;
+            }
+            // r_i < 0 exactly when phi(t) = t - |x_i(t) - x_j(0)| < 0.
+            let xj0 = self.release_x[1 - i];
+            let phi = |theta: f64| {
+                let x = hermite([y0[2 * i], v0[i]], [y1[2 * i], v1[i]], h, theta).x;
+                t0 + theta * h - (x - xj0).abs()
+            };
+            if phi(0.0) < 0.0 && phi(1.0) > 0.0 {
+                let (mut lo, mut hi) = (0.0, 1.0);
+                while hi - lo > f64::EPSILON {
+                    let mid = 0.5 * (lo + hi);
+                    if phi(mid) < 0.0 {
+                        lo = mid;
+                    } else {
+                        hi = mid;
+                    }
+                }
+                out[n] = 0.5 * (lo + hi);
+                n += 1;
+            }
+        }
+        let found = &mut out[..n];
+        found.sort_by(f64::total_cmp);
+        for t in found.iter_mut() {
+            *t = t0 + *t * h;
+        }
+        (out, n)
+    }
+
+    fn forget_unreachable(&mut self, tau: f64) {
+        let h = self.h;
+        for i in 0..2 {
+            // Root i looks into the history of mass 1 - i.
+            let oldest_needed = if self.fast {
+                let reach = 2.0 * (self.hist[0].max_abs_x() + self.hist[1].max_abs_x()) + 1.0;
+                tau - reach
+            } else {
+                self.roots[i].r
+            };
+            if oldest_needed > 0.0 {
+                let k = (oldest_needed / h) as u64;
+                self.hist[1 - i].forget_before(k.saturating_sub(KEEP_BEHIND));
+            }
+        }
+    }
+}
+
+impl<M: TwoMass> Engine for RetardedRk4<M> {
+    fn step(&mut self) -> Result<(), SpringsError> {
+        let h = self.h;
+        let t0 = self.steps as f64 * h;
+        let y0 = self.y;
+        let mut out = self.rk4(t0, &y0, h, &self.roots);
+        let (breaks, n) = self.breaks(t0, &y0, &out.y);
+        if n > 0 {
+            self.split_steps += 1;
+            let (mut t, mut y, mut roots) = (t0, y0, self.roots);
+            for &tb in &breaks[..n] {
+                if tb - t <= 1e-12 * h {
+                    continue;
+                }
+                out = self.rk4(t, &y, tb - t, &roots);
+                (t, y) = (tb, out.y);
+                roots = self.solve(t, &y, Self::end_guess(&out));
+            }
+            out = self.rk4(t, &y, t0 + h - t, &roots);
+        }
+        if !out.y.iter().all(|v| v.is_finite()) {
+            return Err(SpringsError::NonFinite { tau: t0 + h });
+        }
+        self.y = out.y;
+        self.steps += 1;
+        let tau = self.steps as f64 * h;
+        let v = [self.model.velocity(out.y[1]), self.model.velocity(out.y[3])];
+        self.v = v;
+        self.hist[0].push(out.y[0], v[0])?;
+        self.hist[1].push(out.y[2], v[1])?;
+        self.fast |= v[0].abs() >= 1.0 || v[1].abs() >= 1.0;
+        self.roots = self.solve(tau, &out.y, Self::end_guess(&out));
+        for i in 0..2 {
+            self.released[i] |= self.roots[i].r >= 0.0;
+        }
+        self.forget_unreachable(tau);
+        Ok(())
+    }
+
+    fn steps(&self) -> u64 {
+        self.steps
+    }
+
+    fn sample(&self) -> Sample {
+        let w = self.watch();
+        let [x1, p1, x2, p2] = self.y;
+        Sample {
+            tau: self.steps as f64 * self.h,
+            x1,
+            v1: w.v1,
+            p1,
+            x2,
+            v2: w.v2,
+            p2,
+            r1: w.r1,
+            r2: w.r2,
+            energy: self.model.energy(x1, p1, x2, p2),
+        }
+    }
+
+    fn watch(&self) -> Watch {
+        Watch {
+            x1: self.y[0],
+            v1: self.v[0],
+            x2: self.y[2],
+            v2: self.v[1],
+            r1: self.roots[0].r,
+            r2: self.roots[1].r,
+        }
+    }
+}

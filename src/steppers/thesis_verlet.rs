@@ -1,0 +1,116 @@
+//! The thesis's chapter 2 scheme (appendix A.2): position Verlet on a fixed grid with the
+//! retarded time rounded to a grid index by BisectWhile.
+
+use super::bisect_while::{grid_oldest_needed, grid_retarded_index, NeighbourCheck};
+use super::grid_history::GridHistory;
+use super::{Engine, Watch};
+use crate::error::SpringsError;
+use crate::models::{Delayed, TwoMass};
+use crate::simulation::Sample;
+
+/// x_{n+1} = 2 x_n - x_{n-1} - dt^2 (x_n - y_{k_r}) for each mass, y the other mass and k_r the
+/// grid index BisectWhile returns (tolerance 10 dt, searching the indices before the newest).
+///
+/// Start-up as in the appendix: the first two grid points both hold the release position (for a
+/// release with velocity v, the second holds x0 + v dt). The grid search never looks before
+/// tau = 0, so the pre-history is the mass held at its release point. The appendix solves one
+/// retarded time (symmetric release); here each mass gets its own, which for the symmetric
+/// release gives the same index. The engine keeps one step ahead so that it can report the
+/// central-difference velocity (x_{n+1} - x_{n-1}) / 2 dt at the sampled point.
+#[derive(Debug, Clone)]
+pub struct ThesisVerlet {
+    h: f64,
+    n: u64,
+    x: [GridHistory; 2],
+    r: [f64; 2],
+    v_start: [f64; 2],
+    check: NeighbourCheck,
+}
+
+impl ThesisVerlet {
+    /// Releases mass 1 at (x1, v1) and mass 2 at (x2, v2).
+    pub fn new((x1, v1): (f64, f64), (x2, v2): (f64, f64), h: f64, check: NeighbourCheck) -> Self {
+        let mut x = [GridHistory::new(x1), GridHistory::new(x2)];
+        // Two fresh buffers of 1024 always have room for a second point.
+        let _ = x[0].push(x1 + v1 * h);
+        let _ = x[1].push(x2 + v2 * h);
+        ThesisVerlet {
+            h,
+            n: 0,
+            x,
+            r: [0.0; 2],
+            v_start: [v1, v2],
+            check,
+        }
+    }
+
+    fn position(&self, i: usize, k: u64) -> f64 {
+        self.x[i].get(k).unwrap_or(f64::NAN)
+    }
+
+    fn velocity(&self, i: usize) -> f64 {
+        if self.n == 0 {
+            return self.v_start[i];
+        }
+        (self.position(i, self.n + 1) - self.position(i, self.n - 1)) / (2.0 * self.h)
+    }
+}
+
+impl Engine for ThesisVerlet {
+    fn step(&mut self) -> Result<(), SpringsError> {
+        let (h, c) = (self.h, self.n + 1);
+        let mut next = [0.0; 2];
+        for (i, out) in next.iter_mut().enumerate() {
+            let (x, x_prev) = (self.x[i].newest(), self.position(i, c - 1));
+            let src = &self.x[1 - i];
+            let k = grid_retarded_index(src, c, x, h, self.check);
+            let y = src.get(k).unwrap_or(f64::NAN);
+            *out = 2.0 * x - x_prev - h * h * (x - y);
+            self.r[i] = k as f64 * h;
+        }
+        if !next.iter().all(|v| v.is_finite()) {
+            return Err(SpringsError::NonFinite {
+                tau: (c + 1) as f64 * h,
+            });
+        }
+        for (i, x) in next.into_iter().enumerate() {
+            self.x[i].push(x)?;
+        }
+        self.n += 1;
+        let (m0, m1) = (self.x[0].max_abs(), self.x[1].max_abs());
+        self.x[1].forget_before(grid_oldest_needed(c + 1, h, m0, m1));
+        self.x[0].forget_before(grid_oldest_needed(c + 1, h, m1, m0));
+        Ok(())
+    }
+
+    fn steps(&self) -> u64 {
+        self.n
+    }
+
+    fn sample(&self) -> Sample {
+        let w = self.watch();
+        Sample {
+            tau: self.n as f64 * self.h,
+            x1: w.x1,
+            v1: w.v1,
+            p1: w.v1,
+            x2: w.x2,
+            v2: w.v2,
+            p2: w.v2,
+            r1: w.r1,
+            r2: w.r2,
+            energy: Delayed.energy(w.x1, w.v1, w.x2, w.v2),
+        }
+    }
+
+    fn watch(&self) -> Watch {
+        Watch {
+            x1: self.position(0, self.n),
+            v1: self.velocity(0),
+            x2: self.position(1, self.n),
+            v2: self.velocity(1),
+            r1: self.r[0],
+            r2: self.r[1],
+        }
+    }
+}
