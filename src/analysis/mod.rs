@@ -13,8 +13,8 @@
 
 pub mod crossings;
 pub mod exact;
-// pub mod growth;
+pub mod growth;
 // pub mod prediction;
 pub mod quadrature;
-// pub mod spectrum;
+pub mod spectrum;
 // pub mod units;
