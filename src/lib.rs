@@ -7,3 +7,14 @@
 pub mod web;
 
 pub mod analysis;
+pub mod error;
+pub mod models;
+pub mod params;
+pub mod simulation;
+pub mod steppers;
+pub mod trace;
+
+pub use error::SpringsError;
+pub use params::{Method, Model, Params, Stiffness, MAX_STEPS};
+pub use simulation::{Event, Sample, Simulation};
+pub use trace::{Column, Trace};
