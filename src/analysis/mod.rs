@@ -14,7 +14,7 @@
 pub mod crossings;
 pub mod exact;
 pub mod growth;
-// pub mod prediction;
+pub mod prediction;
 pub mod quadrature;
 pub mod spectrum;
 // pub mod units;
