@@ -17,4 +17,4 @@ pub mod growth;
 pub mod prediction;
 pub mod quadrature;
 pub mod spectrum;
-// pub mod units;
+pub mod units;
