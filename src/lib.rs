@@ -5,3 +5,5 @@
 
 #[cfg(target_arch = "wasm32")]
 pub mod web;
+
+pub mod charts;

@@ -1,0 +1,247 @@
+//! The axes layer's parts that plotters' mesh does not draw: layout sizes, text styles, the
+//! title, the legend above the plot and the labelled reference lines.
+
+use plotters::coord::types::RangedCoordf64;
+use plotters::coord::{CoordTranslate, Shift};
+use plotters::prelude::*;
+use plotters::style::text_anchor::{HPos, Pos, VPos};
+
+use super::error::{backend, ChartError};
+use super::figure::{Figure, Marker, SeriesStyle};
+use super::theme::Theme;
+
+/// The coordinate system of every chart.
+pub(crate) type Coord = Cartesian2d<RangedCoordf64, RangedCoordf64>;
+
+/// Sizes in device pixels of the parts around the plot.
+#[derive(Debug, Clone, Copy)]
+pub(crate) struct Layout {
+    /// Height above the chart taken by the title and the legend.
+    pub top: u32,
+    pub margin_top: u32,
+    pub margin_right: u32,
+    pub x_label: u32,
+    pub y_label: u32,
+}
+
+impl Layout {
+    /// The mesh's sizes for `theme`, with `top` pixels already used above it.
+    pub fn new(theme: &Theme, top: u32) -> Layout {
+        let px = |v: f64| theme.px_i(v, 1) as u32;
+        Layout {
+            top,
+            margin_top: px(theme.tick_px * 0.75),
+            margin_right: px(18.0),
+            x_label: px(theme.tick_px + theme.label_px + 18.0),
+            y_label: px(theme.tick_px * 3.6 + theme.label_px + 14.0),
+        }
+    }
+
+    /// The plot's size in device pixels on an area of `area` pixels, if there is room.
+    pub fn plot_size(&self, area: (u32, u32)) -> Result<(u32, u32), ChartError> {
+        let w = i64::from(area.0) - i64::from(self.y_label + self.margin_right);
+        let h = i64::from(area.1) - i64::from(self.top + self.margin_top + self.x_label);
+        if w < 16 || h < 16 {
+            return Err(ChartError::TooSmall {
+                width: area.0,
+                height: area.1,
+            });
+        }
+        Ok((w as u32, h as u32))
+    }
+}
+
+/// A text style of `size_px` CSS px in `colour`, anchored at `pos`.
+pub(crate) fn text_style(
+    theme: &Theme,
+    size_px: f64,
+    colour: RGBColor,
+    pos: Pos,
+) -> TextStyle<'static> {
+    TextStyle {
+        font: FontDesc::new(
+            FontFamily::Name(theme.font_family),
+            theme.px(size_px),
+            FontStyle::Normal,
+        ),
+        color: colour.to_backend_color(),
+        pos,
+    }
+}
+
+/// The line style of a series.
+pub(crate) fn line_style(theme: &Theme, style: &SeriesStyle) -> ShapeStyle {
+    ShapeStyle {
+        color: theme.colour(style.colour).to_rgba(),
+        filled: false,
+        stroke_width: theme.stroke(style.width),
+    }
+}
+
+/// Fills the area and draws the title; returns the height used.
+pub(crate) fn draw_title<DB: DrawingBackend>(
+    fig: &Figure,
+    area: &DrawingArea<DB, Shift>,
+    theme: &Theme,
+) -> Result<u32, ChartError> {
+    area.fill(&theme.background).map_err(backend)?;
+    let gap = theme.px_i(6.0, 1);
+    if fig.title.is_empty() {
+        return Ok(gap as u32);
+    }
+    let style = text_style(
+        theme,
+        theme.title_px,
+        theme.text,
+        Pos::new(HPos::Center, VPos::Top),
+    );
+    let (w, _) = area.dim_in_pixel();
+    area.draw_text(&fig.title, &style, (w as i32 / 2, gap))
+        .map_err(backend)?;
+    Ok((2 * gap + theme.px_i(theme.title_px * 1.25, 1)) as u32)
+}
+
+/// Draws the legend as rows of (sample, label) below `top`; returns the height used.
+pub(crate) fn draw_legend<DB: DrawingBackend>(
+    fig: &Figure,
+    area: &DrawingArea<DB, Shift>,
+    theme: &Theme,
+    top: u32,
+) -> Result<u32, ChartError> {
+    if !fig.legend || fig.legend_entries().next().is_none() {
+        return Ok(0);
+    }
+    let style = text_style(
+        theme,
+        theme.tick_px,
+        theme.text,
+        Pos::new(HPos::Left, VPos::Center),
+    );
+    let (w, _) = area.dim_in_pixel();
+    let (sample, gap, spacing) = (theme.px_i(24.0, 4), theme.px_i(6.0, 1), theme.px_i(18.0, 2));
+    let row_h = theme.px_i(theme.tick_px * 1.6, 4);
+    let left = theme.px_i(theme.tick_px * 3.6 + theme.label_px + 14.0, 0);
+    let (mut x, mut y) = (left, top as i32 + row_h / 2);
+    for series in fig.legend_entries() {
+        let (text_w, _) = area
+            .estimate_text_size(&series.label, &style)
+            .map_err(backend)?;
+        let entry_w = sample + gap + text_w as i32;
+        if x > left && x + entry_w > w as i32 {
+            x = left;
+            y += row_h;
+        }
+        draw_sample(area, theme, &series.style, (x, y), sample)?;
+        area.draw_text(&series.label, &style, (x + sample + gap, y))
+            .map_err(backend)?;
+        x += entry_w + spacing;
+    }
+    Ok((y + row_h / 2 + theme.px_i(2.0, 0) - top as i32) as u32)
+}
+
+/// A short sample of a series style: a line (dashed or solid) and/or its marker.
+fn draw_sample<DB: DrawingBackend>(
+    area: &DrawingArea<DB, Shift>,
+    theme: &Theme,
+    style: &SeriesStyle,
+    (x, y): (i32, i32),
+    len: i32,
+) -> Result<(), ChartError> {
+    let line = line_style(theme, style);
+    if style.line {
+        let pieces: Vec<(i32, i32)> = if style.dashed {
+            vec![
+                (x, x + len * 3 / 10),
+                (x + len * 7 / 20, x + len * 13 / 20),
+                (x + len * 7 / 10, x + len),
+            ]
+        } else {
+            vec![(x, x + len)]
+        };
+        for (a, b) in pieces {
+            area.draw(&PathElement::new(vec![(a, y), (b, y)], line))
+                .map_err(backend)?;
+        }
+    }
+    if let Some(marker) = style.marker {
+        let r = theme.px_i(style.marker_size, 1);
+        draw_markers(area, [(x + len / 2, y)], marker, r, line)?;
+    }
+    Ok(())
+}
+
+/// Draws `marker` of radius `r` device pixels at each point (in the area's coordinates).
+pub(crate) fn draw_markers<DB, CT, I>(
+    area: &DrawingArea<DB, CT>,
+    points: I,
+    marker: Marker,
+    r: i32,
+    style: ShapeStyle,
+) -> Result<(), ChartError>
+where
+    DB: DrawingBackend,
+    CT: CoordTranslate,
+    CT::From: Clone + 'static,
+    I: IntoIterator<Item = CT::From>,
+{
+    let filled = style.filled();
+    for at in points {
+        let drawn = match marker {
+            Marker::Circle => area.draw(&(EmptyElement::at(at) + Circle::new((0, 0), r, filled))),
+            Marker::Square => {
+                area.draw(&(EmptyElement::at(at) + Rectangle::new([(-r, -r), (r, r)], filled)))
+            }
+            Marker::Cross => area.draw(
+                &(EmptyElement::at(at)
+                    + PathElement::new(vec![(-r, -r), (r, r)], style)
+                    + PathElement::new(vec![(-r, r), (r, -r)], style)),
+            ),
+        };
+        drawn.map_err(backend)?;
+    }
+    Ok(())
+}
+
+/// Dashed reference lines across the plot, labelled at their top (vertical) or right end.
+pub(crate) fn draw_reference_lines<DB: DrawingBackend>(
+    fig: &Figure,
+    chart: &mut ChartContext<'_, DB, Coord>,
+    theme: &Theme,
+    (x, y): ((f64, f64), (f64, f64)),
+) -> Result<(), ChartError> {
+    let style = ShapeStyle {
+        color: theme.reference.to_rgba(),
+        filled: false,
+        stroke_width: theme.stroke(1.0),
+    };
+    let (dash, space) = (theme.px_i(5.0, 1), theme.px_i(4.0, 1));
+    let off = theme.px_i(4.0, 1);
+    let vstyle = text_style(
+        theme,
+        theme.tick_px,
+        theme.reference,
+        Pos::new(HPos::Left, VPos::Top),
+    );
+    let hstyle = text_style(
+        theme,
+        theme.tick_px,
+        theme.reference,
+        Pos::new(HPos::Right, VPos::Bottom),
+    );
+    let inside = |v: f64, (lo, hi): (f64, f64)| v.is_finite() && v >= lo && v <= hi;
+    for (vx, label) in fig.vlines.iter().filter(|(v, _)| inside(*v, x)) {
+        let line = DashedLineSeries::new([(*vx, y.0), (*vx, y.1)], dash, space, style);
+        chart.draw_series(line).map_err(backend)?;
+        let text =
+            EmptyElement::at((*vx, y.1)) + Text::new(label.clone(), (off, off), vstyle.clone());
+        chart.plotting_area().draw(&text).map_err(backend)?;
+    }
+    for (hy, label) in fig.hlines.iter().filter(|(v, _)| inside(*v, y)) {
+        let line = DashedLineSeries::new([(x.0, *hy), (x.1, *hy)], dash, space, style);
+        chart.draw_series(line).map_err(backend)?;
+        let text =
+            EmptyElement::at((x.1, *hy)) + Text::new(label.clone(), (-off, -off), hstyle.clone());
+        chart.plotting_area().draw(&text).map_err(backend)?;
+    }
+    Ok(())
+}

@@ -1,0 +1,24 @@
+//! Charts: plot descriptions (`Figure`) and one renderer generic over plotters' `DrawingBackend`,
+//! so the page's canvases, the `springs figures` SVGs and the print export share the same code.
+//!
+//! Live plots draw in two layers: [`draw_axes`] (title, legend, mesh, labels, reference lines:
+//! text is what costs, so only when the ranges change) returns a [`Frame`], and [`draw_series`]
+//! redraws the data over that frame every animation frame, on an overlay canvas.
+//! [`reduce_to_columns`] keeps long series to a few points per pixel column and
+//! [`LiveRanges`] grows the axes in nice steps so they are rarely redrawn.
+
+mod axes;
+mod clip;
+mod error;
+mod figure;
+mod range;
+mod reduce;
+mod render;
+mod theme;
+
+pub use error::ChartError;
+pub use figure::{Figure, Marker, Series, SeriesStyle};
+pub use range::{data_bounds, nice_bounds, nice_step, AxisRange, GrowingRange, LiveRanges};
+pub use reduce::reduce_to_columns;
+pub use render::{draw, draw_axes, draw_series, to_svg, to_svg_with, Frame};
+pub use theme::{contrast_ratio, Theme, OKABE_ITO};

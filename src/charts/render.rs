@@ -1,0 +1,241 @@
+//! Drawing a `Figure` on any plotters backend, in two layers: the axes (once per range change)
+//! and the series (every frame, over the saved `Frame`), plus SVG output for files and export.
+
+use plotters::chart::ChartState;
+use plotters::coord::Shift;
+use plotters::prelude::*;
+
+use super::axes::{self, Coord, Layout};
+use super::clip::clipped_pieces;
+use super::error::{backend, ChartError};
+use super::figure::{Figure, Series};
+use super::range::resolve_ranges;
+use super::theme::Theme;
+
+/// What `draw_axes` laid out: the plot rectangle and the data-to-pixel mapping, so that
+/// `draw_series` can draw over it (on the same or another, same-sized area) without any text.
+#[derive(Clone)]
+pub struct Frame {
+    state: ChartState<Coord>,
+    area: (u32, u32),
+    top: u32,
+    plot: (i32, i32, u32, u32),
+    x_range: (f64, f64),
+    y_range: (f64, f64),
+}
+
+impl Frame {
+    /// The x range drawn.
+    pub fn x_range(&self) -> (f64, f64) {
+        self.x_range
+    }
+
+    /// The y range drawn.
+    pub fn y_range(&self) -> (f64, f64) {
+        self.y_range
+    }
+
+    /// The plot rectangle (left, top, width, height) in device pixels within the area.
+    pub fn plot_rect(&self) -> (i32, i32, u32, u32) {
+        self.plot
+    }
+
+    /// The plot's width in device pixels: the `pixel_width` to give `reduce_to_columns`.
+    pub fn plot_width(&self) -> u32 {
+        self.plot.2
+    }
+
+    /// The size of the area the frame was laid out on.
+    pub fn area_size(&self) -> (u32, u32) {
+        self.area
+    }
+
+    /// Whether `fig`'s explicit ranges are the ones this frame was drawn with (if not, the
+    /// axes need redrawing). Automatic ranges always count as changed.
+    pub fn matches(&self, fig: &Figure) -> bool {
+        fig.x_range == Some(self.x_range) && fig.y_range == Some(self.y_range)
+    }
+}
+
+/// Draws the axes layer: background, title, legend, mesh with tick labels and axis
+/// descriptions, and reference lines. Returns the `Frame` for `draw_series`.
+pub fn draw_axes<DB: DrawingBackend>(
+    fig: &Figure,
+    area: &DrawingArea<DB, Shift>,
+    theme: &Theme,
+) -> Result<Frame, ChartError> {
+    let dims = area.dim_in_pixel();
+    Layout::new(theme, 0).plot_size(dims)?;
+    let title_h = axes::draw_title(fig, area, theme)?;
+    let top = title_h + axes::draw_legend(fig, area, theme, title_h)?;
+    let layout = Layout::new(theme, top);
+    let plot_px = layout.plot_size(dims)?;
+    let (x, y) = resolve_ranges(fig, plot_px)?;
+    let (_, chart_area) = area.split_vertically(top);
+    let mut chart = ChartBuilder::on(&chart_area)
+        .margin_top(layout.margin_top)
+        .margin_right(layout.margin_right)
+        .x_label_area_size(layout.x_label)
+        .y_label_area_size(layout.y_label)
+        .build_cartesian_2d(x.0..x.1, y.0..y.1)
+        .map_err(backend)?;
+    draw_mesh(fig, &mut chart, theme, plot_px)?;
+    axes::draw_reference_lines(fig, &mut chart, theme, (x, y))?;
+    let (base, plot_base) = (
+        area.get_base_pixel(),
+        chart.plotting_area().get_base_pixel(),
+    );
+    let (pw, ph) = chart.plotting_area().dim_in_pixel();
+    Ok(Frame {
+        state: chart.into_chart_state(),
+        area: dims,
+        top,
+        plot: (plot_base.0 - base.0, plot_base.1 - base.1, pw, ph),
+        x_range: x,
+        y_range: y,
+    })
+}
+
+/// The grid, axes, tick labels and axis descriptions.
+fn draw_mesh<DB: DrawingBackend>(
+    fig: &Figure,
+    chart: &mut ChartContext<'_, DB, Coord>,
+    theme: &Theme,
+    (pw, ph): (u32, u32),
+) -> Result<(), ChartError> {
+    use plotters::style::text_anchor::{HPos, Pos, VPos};
+    let tick = axes::text_style(
+        theme,
+        theme.tick_px,
+        theme.text,
+        Pos::new(HPos::Left, VPos::Top),
+    );
+    let desc = axes::text_style(
+        theme,
+        theme.label_px,
+        theme.text,
+        Pos::new(HPos::Left, VPos::Top),
+    );
+    let line = |c: RGBColor| ShapeStyle {
+        color: c.to_rgba(),
+        filled: false,
+        stroke_width: theme.stroke(1.0),
+    };
+    let per = |px: u32, css: f64| ((f64::from(px) / theme.px(css)) as usize).clamp(2, 12);
+    chart
+        .configure_mesh()
+        .x_desc(fig.x_label.as_str())
+        .y_desc(fig.y_label.as_str())
+        .x_labels(per(pw, 90.0))
+        .y_labels(per(ph, 45.0))
+        .max_light_lines(0)
+        .label_style(tick)
+        .axis_desc_style(desc)
+        .axis_style(line(theme.axis))
+        .bold_line_style(line(theme.grid))
+        .set_all_tick_mark_size(theme.px_i(4.0, 1))
+        .draw()
+        .map_err(backend)
+}
+
+/// Draws the series layer over `frame`: lines clipped to the plot, then markers. Draws no
+/// text and does not clear: on an overlay canvas, clear it (`clearRect`) first. `area` must
+/// have the size `frame` was laid out on.
+pub fn draw_series<DB: DrawingBackend>(
+    fig: &Figure,
+    area: &DrawingArea<DB, Shift>,
+    frame: &Frame,
+    theme: &Theme,
+) -> Result<(), ChartError> {
+    let found = area.dim_in_pixel();
+    if found != frame.area {
+        return Err(ChartError::FrameMismatch {
+            expected: frame.area,
+            found,
+        });
+    }
+    let (_, chart_area) = area.split_vertically(frame.top);
+    let mut chart = frame.state.clone().restore(&chart_area);
+    let rect = (frame.x_range, frame.y_range);
+    for series in &fig.series {
+        draw_one(series, &mut chart, theme, rect)?;
+    }
+    Ok(())
+}
+
+/// One series: its clipped line pieces (solid or dashed) and its markers inside the plot.
+fn draw_one<DB: DrawingBackend>(
+    series: &Series,
+    chart: &mut ChartContext<'_, DB, Coord>,
+    theme: &Theme,
+    rect: ((f64, f64), (f64, f64)),
+) -> Result<(), ChartError> {
+    let style = axes::line_style(theme, &series.style);
+    if series.style.line {
+        let (dash, space) = (theme.px_i(7.0, 1), theme.px_i(5.0, 1));
+        for piece in clipped_pieces(&series.points, rect) {
+            if series.style.dashed {
+                chart
+                    .draw_series(DashedLineSeries::new(piece, dash, space, style))
+                    .map_err(backend)?;
+            } else {
+                chart
+                    .draw_series(std::iter::once(PathElement::new(piece, style)))
+                    .map_err(backend)?;
+            }
+        }
+    }
+    if let Some(marker) = series.style.marker {
+        let ((x0, x1), (y0, y1)) = rect;
+        let r = theme.px_i(series.style.marker_size, 1);
+        let inside = series
+            .points
+            .iter()
+            .filter(|(x, y)| *x >= x0 && *x <= x1 && *y >= y0 && *y <= y1);
+        axes::draw_markers(chart.plotting_area(), inside.copied(), marker, r, style)?;
+    }
+    Ok(())
+}
+
+/// Draws the whole figure (axes, then series) on one area; returns the `Frame`.
+pub fn draw<DB: DrawingBackend>(
+    fig: &Figure,
+    area: &DrawingArea<DB, Shift>,
+    theme: &Theme,
+) -> Result<Frame, ChartError> {
+    let frame = draw_axes(fig, area, theme)?;
+    draw_series(fig, area, &frame, theme)?;
+    Ok(frame)
+}
+
+/// The figure as an SVG document of `width` × `height` px, with the light theme at scale 1.
+pub fn to_svg(fig: &Figure, width: u32, height: u32) -> Result<String, ChartError> {
+    to_svg_with(fig, width, height, &Theme::light())
+}
+
+/// plotters' SVG backend writes `font-size` as the style's size / 1.24 while the canvas backend
+/// uses it as CSS px; scaling by this makes an SVG's text the size the canvas shows.
+const SVG_FONT_FACTOR: f64 = 1.24;
+
+/// The figure as an SVG document with a given theme (its text sized as on a canvas).
+pub fn to_svg_with(
+    fig: &Figure,
+    width: u32,
+    height: u32,
+    theme: &Theme,
+) -> Result<String, ChartError> {
+    if width > 20_000 || height > 20_000 {
+        return Err(ChartError::TooLarge { width, height });
+    }
+    let mut theme = theme.clone();
+    theme.title_px *= SVG_FONT_FACTOR;
+    theme.label_px *= SVG_FONT_FACTOR;
+    theme.tick_px *= SVG_FONT_FACTOR;
+    let mut out = String::new();
+    {
+        let root = SVGBackend::with_string(&mut out, (width, height)).into_drawing_area();
+        draw(fig, &root, &theme)?;
+        root.present().map_err(backend)?;
+    }
+    Ok(out)
+}

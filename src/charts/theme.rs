@@ -1,0 +1,188 @@
+//! Colours, fonts and line widths of the charts, with a scale factor for HiDPI canvases.
+//!
+//! Series colours come from the Okabe–Ito palette (Okabe & Ito, *Color Universal Design*, 2008),
+//! which readers with any of the common colour-vision deficiencies can tell apart. Each theme
+//! orders the palette so the first colours have the most contrast against its background.
+
+use plotters::style::RGBColor;
+
+/// The eight Okabe–Ito colours: black, orange, sky blue, bluish green, yellow, blue,
+/// vermillion, reddish purple.
+pub const OKABE_ITO: [RGBColor; 8] = [
+    RGBColor(0, 0, 0),
+    RGBColor(230, 159, 0),
+    RGBColor(86, 180, 233),
+    RGBColor(0, 158, 115),
+    RGBColor(240, 228, 66),
+    RGBColor(0, 114, 178),
+    RGBColor(213, 94, 0),
+    RGBColor(204, 121, 167),
+];
+
+/// How a chart looks: colours, font sizes and line widths in CSS pixels, times `scale`.
+///
+/// `scale` is the canvas's `devicePixelRatio` (1 for SVG): the page sizes its backing store to
+/// CSS size × dpr and passes the same dpr here, so text and lines keep their apparent size.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Theme {
+    /// Device pixels per CSS pixel; multiplies every size and width below.
+    pub scale: f64,
+    /// Background fill of the axes layer.
+    pub background: RGBColor,
+    /// Title, labels and tick labels.
+    pub text: RGBColor,
+    /// Axis lines and tick marks.
+    pub axis: RGBColor,
+    /// Grid lines.
+    pub grid: RGBColor,
+    /// Reference lines (vertical and horizontal) and their labels.
+    pub reference: RGBColor,
+    /// Series colours; `SeriesStyle::colour` indexes this (modulo its length).
+    pub palette: [RGBColor; 8],
+    /// CSS font family of every text.
+    pub font_family: &'static str,
+    /// Title size in CSS px.
+    pub title_px: f64,
+    /// Axis description size in CSS px.
+    pub label_px: f64,
+    /// Tick label and legend size in CSS px.
+    pub tick_px: f64,
+}
+
+impl Default for Theme {
+    fn default() -> Self {
+        Theme::light()
+    }
+}
+
+impl Theme {
+    /// Dark text on white; palette ordered by contrast on white (the first five ≥ 3:1).
+    pub fn light() -> Theme {
+        let [black, orange, sky, green, yellow, blue, vermillion, purple] = OKABE_ITO;
+        Theme {
+            scale: 1.0,
+            background: RGBColor(255, 255, 255),
+            text: RGBColor(17, 17, 17),
+            axis: RGBColor(68, 68, 68),
+            grid: RGBColor(221, 221, 221),
+            reference: RGBColor(85, 85, 85),
+            palette: [blue, vermillion, green, black, purple, orange, sky, yellow],
+            font_family: "sans-serif",
+            title_px: 16.0,
+            label_px: 14.0,
+            tick_px: 12.0,
+        }
+    }
+
+    /// Light text on a near-black background; palette ordered by contrast on it.
+    pub fn dark() -> Theme {
+        let [_, orange, sky, green, yellow, blue, vermillion, purple] = OKABE_ITO;
+        Theme {
+            background: RGBColor(24, 26, 31),
+            text: RGBColor(238, 238, 238),
+            axis: RGBColor(170, 170, 170),
+            grid: RGBColor(60, 63, 70),
+            reference: RGBColor(190, 190, 190),
+            palette: [
+                orange,
+                sky,
+                yellow,
+                purple,
+                green,
+                vermillion,
+                RGBColor(238, 238, 238),
+                blue,
+            ],
+            ..Theme::light()
+        }
+    }
+
+    /// The same theme at another scale (e.g. `window.devicePixelRatio`). A scale that is not a
+    /// finite number is taken as 1; others are clamped to [0.25, 8].
+    pub fn with_scale(mut self, scale: f64) -> Theme {
+        self.scale = if scale.is_finite() {
+            scale.clamp(0.25, 8.0)
+        } else {
+            1.0
+        };
+        self
+    }
+
+    /// A length in CSS px as device px.
+    pub fn px(&self, css_px: f64) -> f64 {
+        css_px * self.scale
+    }
+
+    /// A length in CSS px as whole device px, at least `min`.
+    pub fn px_i(&self, css_px: f64, min: i32) -> i32 {
+        (self.px(css_px).round() as i32).max(min)
+    }
+
+    /// A line width in CSS px as a stroke width in device px (at least 1).
+    pub fn stroke(&self, css_px: f64) -> u32 {
+        let w = self.px(css_px).round();
+        if w.is_finite() && w >= 1.0 {
+            w.min(64.0) as u32
+        } else {
+            1
+        }
+    }
+
+    /// The palette colour for a series colour index.
+    pub fn colour(&self, index: usize) -> RGBColor {
+        self.palette[index % self.palette.len()]
+    }
+}
+
+/// WCAG 2 contrast ratio between two colours (1 = none, 21 = black on white).
+pub fn contrast_ratio(a: RGBColor, b: RGBColor) -> f64 {
+    let (la, lb) = (relative_luminance(a), relative_luminance(b));
+    let (hi, lo) = if la > lb { (la, lb) } else { (lb, la) };
+    (hi + 0.05) / (lo + 0.05)
+}
+
+fn relative_luminance(c: RGBColor) -> f64 {
+    let channel = |v: u8| {
+        let s = f64::from(v) / 255.0;
+        if s <= 0.04045 {
+            s / 12.92
+        } else {
+            ((s + 0.055) / 1.055).powf(2.4)
+        }
+    };
+    0.2126 * channel(c.0) + 0.7152 * channel(c.1) + 0.0722 * channel(c.2)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn contrast_of_black_on_white_is_21() {
+        let r = contrast_ratio(RGBColor(0, 0, 0), RGBColor(255, 255, 255));
+        assert!((r - 21.0).abs() < 1e-9, "{r}");
+    }
+
+    #[test]
+    fn text_and_leading_series_colours_have_enough_contrast() {
+        for theme in [Theme::light(), Theme::dark()] {
+            assert!(contrast_ratio(theme.text, theme.background) >= 7.0);
+            assert!(contrast_ratio(theme.axis, theme.background) >= 4.5);
+            for (i, c) in theme.palette.iter().take(5).enumerate() {
+                let r = contrast_ratio(*c, theme.background);
+                assert!(r >= 3.0, "palette[{i}] contrast {r}");
+            }
+        }
+    }
+
+    #[test]
+    fn scale_doubles_strokes_and_is_sanitised() {
+        let t = Theme::light().with_scale(2.0);
+        assert_eq!(Theme::light().stroke(2.0), 2);
+        assert_eq!(t.stroke(2.0), 4);
+        assert_eq!(Theme::light().stroke(0.2), 1);
+        assert_eq!(t.px(12.0), 24.0);
+        assert_eq!(Theme::light().with_scale(f64::NAN).scale, 1.0);
+        assert_eq!(Theme::light().with_scale(1e9).scale, 8.0);
+    }
+}
