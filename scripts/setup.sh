@@ -28,9 +28,11 @@ if [ "$(wasm-bindgen --version 2>/dev/null | awk '{print $2}')" != "$WASM_BINDGE
 fi
 
 # npm packages: wasm-opt (binaryen; Debian's wasm-opt 108 emits a wasm Chromium rejects) and playwright-core.
+# esbuild bundles the single-file build (dist/relativistic-springs.html).
 if [ ! -x node_modules/binaryen/bin/wasm-opt ] || [ ! -d node_modules/playwright-core ] \
+   || [ ! -d node_modules/esbuild ] \
    || [ package-lock.json -nt node_modules/.package-lock.json ]; then
-  say "installing the npm tools (binaryen, playwright-core)"
+  say "installing the npm tools (binaryen, playwright-core, esbuild)"
   npm ci --no-audit --no-fund || fail "the npm tools" "Run: npm ci"
 fi
 

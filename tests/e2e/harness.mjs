@@ -7,6 +7,9 @@ import { serve } from '../../scripts/serve.mjs';
 
 export const SCREENSHOTS = 'target/e2e';
 
+/** Every request that tried to leave its page's origin, in any test of this process. */
+export const offOriginRequests = [];
+
 const CHROMIUM_ARGS = [
   '--headless', '--no-sandbox', '--disable-gpu', '--disable-quic', '--no-first-run',
   '--disable-background-networking', '--disable-component-update', '--disable-sync',
@@ -21,9 +24,11 @@ export async function startSite(dir = 'dist', prefix = '/') {
   return {
     origin,
     browser,
+    /** Stops both; throws (failing the test file) if any page tried to leave its origin. */
     async close() {
       await browser.close();
       await new Promise((ok) => server.close(ok));
+      if (offOriginRequests.length) throw new Error(`requests left the origin: ${offOriginRequests.join(', ')}`);
     },
   };
 }
@@ -47,6 +52,7 @@ export async function openPage(browser, url, { viewport = { width: 1200, height:
       return route.continue();
     }
     problems.push(`request left the origin: ${target}`);
+    offOriginRequests.push(target);
     return route.abort();
   });
   await page.goto(url);

@@ -1,0 +1,48 @@
+// The single-file build (dist/relativistic-springs.html) opened straight from disk: it starts its
+// inlined wasm, draws, logs nothing, fetches nothing, and runs under its own hash-based CSP.
+import { test, before, after } from 'node:test';
+import assert from 'node:assert/strict';
+import { readFile } from 'node:fs/promises';
+import { resolve } from 'node:path';
+import { pathToFileURL } from 'node:url';
+import { startSite, openPage, waitReady, canvasReport, SCREENSHOTS } from './harness.mjs';
+
+const FILE = resolve('dist/relativistic-springs.html');
+const fileUrl = pathToFileURL(FILE).href;
+let site;
+before(async () => { site = await startSite(); });
+after(async () => { await site?.close(); });
+
+test('the single file is self-contained: one inline module script, no file it would load', async () => {
+  const html = await readFile(FILE, 'utf8');
+  assert.equal((html.match(/<script\b/g) ?? []).length, 1, 'exactly one script');
+  assert.match(html, /<script type="module">/);
+  assert.doesNotMatch(html, /\b(?:src|href)="(?!data:|#|\?)[^"]*"/, 'every src/href is a data: URL or in-page');
+  const policy = html.match(/http-equiv="Content-Security-Policy" content="([^"]+)"/)?.[1] ?? '';
+  assert.match(policy, /script-src 'sha256-[A-Za-z0-9+/=]{44}' 'wasm-unsafe-eval';/, policy);
+  assert.doesNotMatch(policy, /script-src[^;]*'unsafe-inline'/, 'no unsafe-inline for scripts');
+});
+
+test('opened from file:// it starts the wasm, draws every canvas, and logs no error', async () => {
+  const { page, problems, context } = await openPage(site.browser, fileUrl, { origin: fileUrl });
+  const requests = [];
+  page.on('request', (r) => requests.push(r.url()));
+  await waitReady(page);
+  await page.waitForTimeout(500);
+  const canvases = await canvasReport(page);
+  assert.ok(canvases.length > 0, 'at least one canvas');
+  for (const c of canvases) assert.ok(c.drawn, `canvas ${c.id} (${c.width}x${c.height}) is all one colour`);
+  assert.ok(page.url().startsWith(fileUrl), page.url());
+  assert.deepEqual(requests.filter((u) => !/^(data|blob):/.test(u) && !u.startsWith(fileUrl)), [], 'no request but the file');
+  // The policy is in force: a string timer (eval) is refused; only wasm instantiation is allowed.
+  const ran = await page.evaluate(() => new Promise((done) => {
+    setTimeout('window.stringTimerRan = true', 0);
+    setTimeout(() => done(window.stringTimerRan === true), 200);
+  }));
+  assert.equal(ran, false, 'eval refused');
+  const violations = problems.filter((p) => p.includes('Content Security Policy'));
+  assert.equal(violations.length, 1, problems.join('\n'));
+  await page.screenshot({ path: `${SCREENSHOTS}/notes-single-file.png`, fullPage: true });
+  assert.deepEqual(problems.filter((p) => !violations.includes(p)), [], 'no other console error or warning');
+  await context.close();
+});
