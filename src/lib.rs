@@ -7,6 +7,7 @@
 pub mod web;
 
 pub mod analysis;
+pub mod charts;
 pub mod error;
 pub mod models;
 pub mod params;
