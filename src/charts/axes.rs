@@ -123,10 +123,7 @@ pub(crate) fn draw_legend<DB: DrawingBackend>(
     let left = theme.px_i(theme.tick_px * 3.6 + theme.label_px + 14.0, 0);
     let (mut x, mut y) = (left, top as i32 + row_h / 2);
     for series in fig.legend_entries() {
-        let (text_w, _) = area
-            .estimate_text_size(&series.label, &style)
-            .map_err(backend)?;
-        let entry_w = sample + gap + text_w as i32;
+        let entry_w = sample + gap + estimated_width(theme, &series.label);
         if x > left && x + entry_w > w as i32 {
             x = left;
             y += row_h;
@@ -137,6 +134,12 @@ pub(crate) fn draw_legend<DB: DrawingBackend>(
         x += entry_w + spacing;
     }
     Ok((y + row_h / 2 + theme.px_i(2.0, 0) - top as i32) as u32)
+}
+
+/// A generous estimate of a legend label's width (0.6 em per character). Measuring it would
+/// cost a DOM span per label on a canvas, and the SVG backend cannot measure at all.
+fn estimated_width(theme: &Theme, text: &str) -> i32 {
+    (text.chars().count() as f64 * 0.6 * theme.px(theme.tick_px)).ceil() as i32
 }
 
 /// A short sample of a series style: a line (dashed or solid) and/or its marker.
@@ -232,8 +235,13 @@ pub(crate) fn draw_reference_lines<DB: DrawingBackend>(
     for (vx, label) in fig.vlines.iter().filter(|(v, _)| inside(*v, x)) {
         let line = DashedLineSeries::new([(*vx, y.0), (*vx, y.1)], dash, space, style);
         chart.draw_series(line).map_err(backend)?;
-        let text =
-            EmptyElement::at((*vx, y.1)) + Text::new(label.clone(), (off, off), vstyle.clone());
+        // Labels of lines in the right part of the plot go to their left, to stay inside it.
+        let (dx, anchor) = if *vx > x.0 + 0.6 * (x.1 - x.0) {
+            (-off, vstyle.pos(Pos::new(HPos::Right, VPos::Top)))
+        } else {
+            (off, vstyle.clone())
+        };
+        let text = EmptyElement::at((*vx, y.1)) + Text::new(label.clone(), (dx, off), anchor);
         chart.plotting_area().draw(&text).map_err(backend)?;
     }
     for (hy, label) in fig.hlines.iter().filter(|(v, _)| inside(*v, y)) {

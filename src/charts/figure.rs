@@ -194,6 +194,14 @@ impl Figure {
         self
     }
 
+    /// Reduces every series with [`reduce_to_columns`](super::reduce_to_columns) for a plot
+    /// `pixel_width` device pixels wide showing `x_range` (e.g. `frame.x_range()`).
+    pub fn reduce_to_columns(&mut self, x_range: (f64, f64), pixel_width: u32) {
+        for s in &mut self.series {
+            s.points = super::reduce_to_columns(&s.points, x_range, pixel_width);
+        }
+    }
+
     /// The labelled series, in the order the legend lists them.
     pub fn legend_entries(&self) -> impl Iterator<Item = &Series> {
         self.series.iter().filter(|s| !s.label.is_empty())

@@ -17,35 +17,50 @@ pub fn reduce_to_columns(
     x_range: (f64, f64),
     pixel_width: u32,
 ) -> Vec<(f64, f64)> {
+    reduce_by(points.len(), |i| points[i], x_range, pixel_width)
+}
+
+/// `reduce_to_columns` on two columns (a trace's struct of arrays), without zipping them first;
+/// the longer column is cut to the shorter's length.
+pub fn reduce_xy(x: &[f64], y: &[f64], x_range: (f64, f64), pixel_width: u32) -> Vec<(f64, f64)> {
+    reduce_by(x.len().min(y.len()), |i| (x[i], y[i]), x_range, pixel_width)
+}
+
+fn reduce_by<F: Fn(usize) -> (f64, f64)>(
+    n: usize,
+    point: F,
+    x_range: (f64, f64),
+    pixel_width: u32,
+) -> Vec<(f64, f64)> {
     let (lo, hi) = x_range;
     if !(lo.is_finite() && hi.is_finite() && lo < hi && (hi - lo).is_finite()) || pixel_width == 0 {
-        return points.to_vec();
+        return (0..n).map(point).collect();
     }
-    let column = |x: f64| column_of(x, x_range, pixel_width);
-    let mut out = Vec::with_capacity(points.len().min(4 * pixel_width as usize + 16));
+    let mut out = Vec::with_capacity(n.min(4 * pixel_width as usize + 16));
     let mut run: Option<Run> = None;
-    for (i, &(x, y)) in points.iter().enumerate() {
+    for i in 0..n {
+        let (x, y) = point(i);
         if !(x.is_finite() && y.is_finite()) {
             if let Some(r) = run.take() {
-                r.emit(points, &mut out);
+                r.emit(&point, &mut out);
             }
             if out.last().is_some_and(|p: &(f64, f64)| !p.0.is_nan()) {
                 out.push((f64::NAN, f64::NAN));
             }
             continue;
         }
-        let c = column(x);
+        let c = column_of(x, x_range, pixel_width);
         match run.as_mut() {
             Some(r) if r.column == c => r.add(i, y),
             _ => {
                 if let Some(r) = run.replace(Run::start(c, i, y)) {
-                    r.emit(points, &mut out);
+                    r.emit(&point, &mut out);
                 }
             }
         }
     }
     if let Some(r) = run {
-        r.emit(points, &mut out);
+        r.emit(&point, &mut out);
     }
     if out.last().is_some_and(|p| p.0.is_nan()) {
         out.pop();
@@ -95,13 +110,13 @@ impl Run {
         }
     }
 
-    fn emit(&self, points: &[(f64, f64)], out: &mut Vec<(f64, f64)>) {
+    fn emit<F: Fn(usize) -> (f64, f64)>(&self, point: &F, out: &mut Vec<(f64, f64)>) {
         let mut idx = [self.first, self.min.0, self.max.0, self.last];
         idx.sort_unstable();
         let mut prev = None;
         for i in idx {
             if prev != Some(i) {
-                out.push(points[i]);
+                out.push(point(i));
                 prev = Some(i);
             }
         }
@@ -167,6 +182,8 @@ mod tests {
         }
         let out = reduce_to_columns(&pts, (0.0, 1000.0), 800);
         assert!(out.len() <= 3200 && out.len() >= 1600, "{}", out.len());
+        let (xs, ys): (Vec<f64>, Vec<f64>) = pts.iter().copied().unzip();
+        assert_eq!(reduce_xy(&xs, &ys, (0.0, 1000.0), 800), out);
         assert_eq!(out.first(), pts.first());
         assert_eq!(out.last(), pts.last());
     }
