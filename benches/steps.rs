@@ -1,3 +1,254 @@
-//! Steps-per-second benchmark of every model and method (filled in with the core).
+//! The native benchmark (`cargo bench --bench steps`, i.e. `make bench`): steps per second for
+//! every model and method, work against error for the thesis schemes and the accurate one on
+//! the delayed and combined models, and peak memory over 10^7 steps. One thread, release build.
+//!
+//! A plain bench binary (harness = false): each measurement is the best of a few repeats, so a
+//! neighbour process on the shared machine slows a repeat, not the result. Pass `quick` as an
+//! argument (`cargo bench --bench steps -- quick`) for a short smoke run.
 
-fn main() {}
+use relativistic_springs::{Method, Model, Params, Simulation, Stiffness};
+use std::hint::black_box;
+use std::time::{Duration, Instant};
+
+/// One benchmark case: a model, a method and the workload it runs.
+struct Case {
+    model: Model,
+    stiffness: Stiffness,
+    method: Method,
+    a: f64,
+    dt: f64,
+    steps: u64,
+}
+
+impl Case {
+    fn params(&self) -> Params {
+        Params {
+            model: self.model,
+            stiffness: self.stiffness,
+            a: self.a,
+            dt: self.dt,
+            method: self.method,
+            ..Params::default()
+        }
+    }
+
+    fn name(&self) -> String {
+        let stiff = match self.stiffness {
+            Stiffness::Plain => "",
+            Stiffness::RestFrame => "+rest-frame",
+        };
+        format!("{}{stiff}", self.model)
+    }
+}
+
+/// The workloads: the one-mass models at a = 1 over 10^6 steps; the two-mass ones on the
+/// thesis's own figure runs (2.2b: a = 0.01, dt = 0.005, 35 000 steps; 3.2: a = 0.5,
+/// dt = 0.001, 30 000 steps), which stay below the blow-up of the delayed model.
+fn cases(quick: bool) -> Vec<Case> {
+    let scale = if quick { 10 } else { 1 };
+    let mut out = Vec::new();
+    for model in Model::ALL {
+        let (a, dt, steps) = match model {
+            Model::Classical | Model::Relativistic => (1.0, 0.001, 1_000_000 / scale),
+            Model::Delayed => (0.01, 0.005, 35_000),
+            Model::Combined => (0.5, 0.001, 30_000),
+        };
+        let stiffnesses: &[Stiffness] = if model.is_relativistic() {
+            &[Stiffness::Plain, Stiffness::RestFrame]
+        } else {
+            &[Stiffness::Plain]
+        };
+        for &stiffness in stiffnesses {
+            for &method in Method::ALL {
+                let case = Case { model, stiffness, method, a, dt, steps };
+                if case.params().validate().is_ok() {
+                    out.push(case);
+                }
+            }
+        }
+    }
+    out
+}
+
+/// Runs a case once; returns the wall time of the stepping alone.
+fn time_once(case: &Case) -> Result<Duration, String> {
+    let mut sim = Simulation::new(&case.params()).map_err(|e| e.to_string())?;
+    let start = Instant::now();
+    sim.advance(case.steps).map_err(|e| e.to_string())?;
+    let elapsed = start.elapsed();
+    black_box(sim.sample());
+    Ok(elapsed)
+}
+
+/// Steps per second of a case: repeats until `budget` is used (at least 3 runs), keeps the best.
+fn steps_per_second(case: &Case, budget: Duration) -> Result<f64, String> {
+    let mut best = Duration::MAX;
+    let mut spent = Duration::ZERO;
+    let mut runs = 0;
+    while runs < 3 || spent < budget {
+        let t = time_once(case)?;
+        best = best.min(t);
+        spent += t;
+        runs += 1;
+    }
+    Ok(case.steps as f64 / best.as_secs_f64())
+}
+
+fn print_throughput(quick: bool) {
+    let budget = Duration::from_millis(if quick { 50 } else { 700 });
+    println!("## Steps per second (best of repeats, one thread)\n");
+    println!("| model | method | resolves to | a | dt | steps/run | M steps/s |");
+    println!("|---|---|---|---|---|---|---|");
+    for case in cases(quick) {
+        let resolved = case
+            .params()
+            .resolved_method()
+            .map(|m| m.to_string())
+            .unwrap_or_default();
+        let rate = match steps_per_second(&case, budget) {
+            Ok(r) => format!("{:.2}", r / 1e6),
+            Err(e) => format!("failed: {e}"),
+        };
+        println!(
+            "| {} | {} | {resolved} | {} | {} | {} | {rate} |",
+            case.name(),
+            case.method,
+            case.a,
+            case.dt,
+            case.steps
+        );
+    }
+    println!();
+}
+
+/// x1 at time `tau` of a run with step `dt` (tau/dt must be whole), and the stepping time.
+fn x1_at(base: &Params, dt: f64, method: Method, tau: f64) -> Result<(f64, Duration), String> {
+    let p = Params { dt, method, ..base.clone() };
+    let steps = (tau / dt).round() as u64;
+    let mut sim = Simulation::new(&p).map_err(|e| e.to_string())?;
+    let start = Instant::now();
+    sim.advance(steps).map_err(|e| e.to_string())?;
+    Ok((sim.sample().x1, start.elapsed()))
+}
+
+/// Work against error on one model: the thesis scheme and the accurate one at halving dt,
+/// against a converged accurate run at dt = 1e-4 (its own error estimated against 2e-4).
+fn print_work_error(title: &str, base: &Params, tau: f64, quick: bool) {
+    let reference = x1_at(base, 1e-4, Method::Accurate, tau);
+    let check = x1_at(base, 2e-4, Method::Accurate, tau);
+    let (Ok((x_ref, _)), Ok((x_chk, _))) = (reference, check) else {
+        println!("{title}: the reference run failed\n");
+        return;
+    };
+    println!("### {title}, x1 at tau = {tau}\n");
+    println!(
+        "Reference: accurate method, dt = 1e-4, x1 = {x_ref:.15}; \
+         |x1(dt = 2e-4) - x1(dt = 1e-4)| = {:.1e}.\n",
+        (x_chk - x_ref).abs()
+    );
+    println!("| method | dt | steps | time (ms) | error abs(x1 - x1_ref) |");
+    println!("|---|---|---|---|---|");
+    let dts: &[f64] = if quick {
+        &[0.02, 0.01]
+    } else {
+        &[0.02, 0.01, 0.005, 0.0025, 0.00125, 0.000625]
+    };
+    for method in [Method::Thesis, Method::Accurate] {
+        for &dt in dts {
+            let line = match x1_at(base, dt, method, tau) {
+                Ok((x, t)) => format!(
+                    "{:.3} | {:.2e}",
+                    t.as_secs_f64() * 1e3,
+                    (x - x_ref).abs()
+                ),
+                Err(e) => format!("- | failed: {e}"),
+            };
+            println!("| {method} | {dt} | {} | {line} |", (tau / dt).round());
+        }
+    }
+    println!();
+}
+
+/// Peak resident memory (VmHWM) in kB, from /proc/self/status (Linux only).
+fn peak_rss_kb() -> Option<u64> {
+    let status = std::fs::read_to_string("/proc/self/status").ok()?;
+    let line = status.lines().find(|l| l.starts_with("VmHWM:"))?;
+    line.split_whitespace().nth(1)?.parse().ok()
+}
+
+/// Peak RSS before a run and after each tenfold of its steps, up to `total`.
+fn print_memory_row(name: &str, p: &Params, total: u64) {
+    let Ok(mut sim) = Simulation::new(p) else {
+        println!("| {name} | invalid parameters | | | |");
+        return;
+    };
+    let before = peak_rss_kb().unwrap_or(0);
+    let mut done = 0;
+    let mut marks = Vec::new();
+    let mut target = 1_000_000.min(total);
+    while done < total {
+        if let Err(e) = sim.advance(target - done) {
+            marks.push(format!("stopped at {done} steps: {e}"));
+            break;
+        }
+        done = target;
+        marks.push(format!("{}", peak_rss_kb().unwrap_or(0)));
+        target = (target * 10).min(total);
+    }
+    let s = sim.sample();
+    println!(
+        "| {name} | {before} | {} | {:.3e} | {:.4} |",
+        marks.join(" → "),
+        s.tau,
+        s.x1.abs().max(s.x2.abs())
+    );
+}
+
+fn print_memory(quick: bool) {
+    let total = if quick { 1_000_000 } else { 10_000_000 };
+    println!("## Peak memory (VmHWM, kB) over {total} steps\n");
+    println!("| run | before | after 10^6 → 10^7 steps | tau at end | abs(x) at end |");
+    println!("|---|---|---|---|---|");
+    let run = |model, stiffness, method, a, dt| Params {
+        model,
+        stiffness,
+        method,
+        a,
+        dt,
+        ..Params::default()
+    };
+    let plain = Stiffness::Plain;
+    print_memory_row(
+        "relativistic, accurate, a = 1, dt = 0.001",
+        &run(Model::Relativistic, plain, Method::Accurate, 1.0, 0.001),
+        total,
+    );
+    print_memory_row(
+        "delayed, accurate, a = 1e-4, dt = 0.001",
+        &run(Model::Delayed, plain, Method::Accurate, 1e-4, 0.001),
+        total,
+    );
+    print_memory_row(
+        "delayed, thesis, a = 1e-4, dt = 0.001",
+        &run(Model::Delayed, plain, Method::Thesis, 1e-4, 0.001),
+        total,
+    );
+    print_memory_row(
+        "combined, accurate, a = 0.5, dt = 0.001",
+        &run(Model::Combined, plain, Method::Accurate, 0.5, 0.001),
+        total,
+    );
+    println!();
+}
+
+fn main() {
+    // `cargo bench` passes `--bench`; anything else we ignore except `quick`.
+    let quick = std::env::args().any(|a| a == "quick");
+    println!("# springs native benchmark{}\n", if quick { " (quick)" } else { "" });
+    print_throughput(quick);
+    println!("## Work against error\n");
+    let base = |model, a| Params { model, a, ..Params::default() };
+    print_work_error("Delayed model, a = 0.01", &base(Model::Delayed, 0.01), 50.0, quick);
+    print_work_error("Combined model, a = 0.5", &base(Model::Combined, 0.5), 20.0, quick);
+    print_memory(quick);
+}

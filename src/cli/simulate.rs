@@ -1,0 +1,236 @@
+//! `springs simulate`: one run of any model and method, streamed to stdout as CSV.
+//!
+//! Rows are written as the run goes (nothing is kept in memory), one every `--every` steps,
+//! starting with the initial state at tau = 0.
+
+use super::args::{self, OptSpec, Parsed};
+use super::{csv, CliError};
+use crate::params::{Method, Model, Params, Stiffness, MAX_STEPS};
+use crate::simulation::{Event, Simulation};
+use std::io::Write;
+
+static SPECS: &[OptSpec] = &[
+    OptSpec {
+        name: "model",
+        value: Some("one of classical, relativistic, delayed, combined"),
+        help: "classical | relativistic (one mass on a wall spring) | delayed | combined (two masses, retarded force)",
+    },
+    OptSpec {
+        name: "rest-frame-stiffness",
+        value: None,
+        help: "relativistic models: spring constant fixed in the test mass's rest frame (kappa = sqrt(1 - v^2))",
+    },
+    OptSpec {
+        name: "a",
+        value: Some("a finite number"),
+        help: "release position of mass 1 (units of c*sqrt(m/k))",
+    },
+    OptSpec {
+        name: "x2",
+        value: Some("a finite number"),
+        help: "two-mass models: release position of mass 2 (default -A, the symmetric release)",
+    },
+    OptSpec {
+        name: "v1",
+        value: Some("a finite number"),
+        help: "initial velocity of mass 1 as a fraction of c (default 0)",
+    },
+    OptSpec {
+        name: "v2",
+        value: Some("a finite number"),
+        help: "two-mass models: initial velocity of mass 2 (default 0)",
+    },
+    OptSpec {
+        name: "dt",
+        value: Some("a finite number"),
+        help: "fixed time step (units of sqrt(m/k))",
+    },
+    OptSpec {
+        name: "tau",
+        value: Some("a finite number >= 0"),
+        help: "run length; the run takes ceil(TAU/DT) steps",
+    },
+    OptSpec {
+        name: "method",
+        value: Some("one of accurate, thesis, leapfrog, rk4, adaptive"),
+        help: "accurate (default) | thesis | leapfrog | rk4 | adaptive (leapfrog, adaptive: one-mass models only)",
+    },
+    OptSpec {
+        name: "every",
+        value: Some("a whole number >= 1"),
+        help: "write a row every N steps (default 1)",
+    },
+];
+
+/// A validated `simulate` request.
+#[derive(Debug, Clone, PartialEq)]
+pub struct SimulateArgs {
+    /// The run's parameters (already validated by the core).
+    pub params: Params,
+    /// Number of steps to take.
+    pub steps: u64,
+    /// A row every this many steps.
+    pub every: u64,
+}
+
+/// The help text of `springs simulate`.
+pub fn help() -> String {
+    format!(
+        "springs simulate --model MODEL --a A --dt DT --tau TAU [options]\n\n\
+         Runs one model and writes CSV to stdout: a header, then a row every N steps from tau = 0.\n\
+         Columns: tau,x1,v1,p1,energy and, for two-mass models, x2,v2,p2,r1,r2 (r = retarded times).\n\
+         Numbers are printed at full (round-trip) precision.\n\nOptions:\n{}",
+        args::help_lines(SPECS)
+    )
+}
+
+/// `springs simulate ARGS`: parses, validates and streams the run to `out`.
+pub fn main(words: &[String], out: &mut dyn Write, note: &mut dyn Write) -> Result<(), CliError> {
+    let parsed = args::parse("simulate", words, SPECS)?;
+    if parsed.help {
+        out.write_all(help().as_bytes())?;
+        return Ok(());
+    }
+    let request = from_parsed(&parsed)?;
+    stream(&request, out, note)
+}
+
+/// Builds and validates the request: model and method names, numbers, then the core's checks,
+/// then the step count against the cap.
+pub fn from_parsed(p: &Parsed) -> Result<SimulateArgs, CliError> {
+    let model: Model = p
+        .required("model", "one of classical, relativistic, delayed, combined")?
+        .parse()
+        .map_err(|e| CliError::usage(format!("{e}")))?;
+    let method: Method = match p.raw("method") {
+        Some(m) => m.parse().map_err(|e| CliError::usage(format!("{e}")))?,
+        None => Method::Accurate,
+    };
+    let stiffness = if p.has("rest-frame-stiffness") {
+        if !model.is_relativistic() {
+            return Err(CliError::usage(format!(
+                "--rest-frame-stiffness: only for the relativistic models \
+                 (relativistic, combined), not {model}"
+            )));
+        }
+        Stiffness::RestFrame
+    } else {
+        Stiffness::Plain
+    };
+    p.required("a", "the release position of mass 1, a finite number")?;
+    p.required("dt", "the time step, a finite number")?;
+    p.required("tau", "the run length, a finite number >= 0")?;
+    let number = |name: &'static str| p.finite(name);
+    let params = Params {
+        model,
+        stiffness,
+        a: number("a")?.unwrap_or_default(),
+        v1: number("v1")?.unwrap_or(0.0),
+        x2: number("x2")?,
+        v2: number("v2")?.unwrap_or(0.0),
+        dt: number("dt")?.unwrap_or_default(),
+        method,
+    };
+    params
+        .validate()
+        .map_err(|e| CliError::usage(e.to_string()))?;
+    let tau = number("tau")?.unwrap_or_default();
+    let steps = step_count(tau, params.dt)?;
+    let every = p.positive_count("every", 1)?;
+    Ok(SimulateArgs {
+        params,
+        steps,
+        every,
+    })
+}
+
+/// Steps needed to reach `tau` with step `dt`: `tau/dt` when it is a whole number up to rounding,
+/// else the next whole number; at most [`MAX_STEPS`].
+pub fn step_count(tau: f64, dt: f64) -> Result<u64, CliError> {
+    if !(tau.is_finite() && tau >= 0.0) {
+        return Err(CliError::usage(format!(
+            "tau = {tau}: must be a finite number >= 0"
+        )));
+    }
+    let n = tau / dt;
+    let whole = if (n - n.round()).abs() <= 1e-9 * n.max(1.0) {
+        n.round()
+    } else {
+        n.ceil()
+    };
+    if whole > MAX_STEPS as f64 {
+        return Err(CliError::usage(format!(
+            "tau = {tau}: too long for dt = {dt} ({whole:.0} steps; at most {MAX_STEPS}, \
+             so tau <= {})",
+            MAX_STEPS as f64 * dt
+        )));
+    }
+    Ok(whole as u64)
+}
+
+/// Runs the request, writing the header and a row every `every` steps, then one note line on
+/// `note` if the run crossed light speed or looked back behind a zero crossing.
+pub fn stream(r: &SimulateArgs, out: &mut dyn Write, note: &mut dyn Write) -> Result<(), CliError> {
+    let mut sim = Simulation::new(&r.params).map_err(|e| CliError::usage(e.to_string()))?;
+    let columns = csv::sample_columns(r.params.is_two_mass());
+    let names: Vec<&str> = columns.iter().map(|c| c.as_str()).collect();
+    csv::write_header(out, &names)?;
+    csv::write_sample(out, columns, &sim.sample())?;
+    let mut done = 0;
+    while r.steps - done >= r.every {
+        if let Err(e) = sim.advance(r.every) {
+            out.flush()?;
+            return Err(CliError::failure(e.to_string()));
+        }
+        done += r.every;
+        csv::write_sample(out, columns, &sim.sample())?;
+    }
+    out.flush()?;
+    if let Some(line) = event_summary(sim.events()) {
+        // A note is informative only: failing to print it must not fail the run.
+        let _ = writeln!(note, "springs: note: {line}");
+    }
+    Ok(())
+}
+
+/// One line describing the run's light-speed crossings and far lookbacks, if any.
+pub fn event_summary(events: &[Event]) -> Option<String> {
+    let first_light = events.iter().find_map(|e| match e {
+        Event::LightSpeed { tau, mass, .. } => Some((*tau, *mass)),
+        _ => None,
+    });
+    let jumps = events
+        .iter()
+        .filter(|e| matches!(e, Event::LookbackJump { .. }))
+        .count();
+    let mut parts = Vec::new();
+    if let Some((tau, mass)) = first_light {
+        parts.push(format!("mass {mass} reached light speed at tau = {tau:.4}"));
+    }
+    if jumps > 0 {
+        parts.push(format!(
+            "{jumps} retarded-time lookback(s) jumped behind the last zero crossing"
+        ));
+    }
+    if parts.is_empty() {
+        None
+    } else {
+        Some(parts.join("; ") + " (the Newtonian delayed model outran light)")
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn step_counts_round_whole_ratios_and_respect_the_cap() {
+        assert_eq!(step_count(175.0, 0.005).unwrap(), 35_000);
+        assert_eq!(step_count(30.0, 0.001).unwrap(), 30_000);
+        assert_eq!(step_count(1.0, 0.3).unwrap(), 4);
+        assert_eq!(step_count(0.0, 0.1).unwrap(), 0);
+        let e = step_count(1e9, 0.001).unwrap_err();
+        assert!(e.message.starts_with("tau = 1000000000: too long for dt = 0.001"));
+        assert!(step_count(-1.0, 0.1).unwrap_err().message.starts_with("tau = -1:"));
+    }
+}

@@ -1,0 +1,128 @@
+//! Chapter 1 figures: one mass with relativistic momentum on a wall spring.
+//!
+//! 1.1 position and velocity for a = 0.3, 1, 1.7; 1.2 the period against the amplitude, exact
+//! T1(a) with its limits and periods measured from runs.
+
+use super::runs::{method_label, record, release, Run};
+use super::{FigureError, Panel};
+use crate::analysis::crossings::{periods, zero_crossings_with_velocity};
+use crate::analysis::exact;
+use crate::charts::{Figure, Marker, Series, SeriesStyle};
+use crate::params::{Method, Model, Stiffness};
+use crate::trace::Column;
+
+/// What a builder returns: the panels and the index notes.
+pub type Built = Result<(Vec<Panel>, Vec<String>), FigureError>;
+
+/// Amplitudes of figure 1.1 (classical, transitional, ultra-relativistic).
+pub const AMPLITUDES_1_1: [f64; 3] = [0.3, 1.0, 1.7];
+/// Time step of the chapter 1 runs (the thesis's NDSolve chose its own).
+const DT: f64 = 0.01;
+
+/// A relativistic release from rest at `a`, run for `tau` with `method`.
+fn relativistic_run(a: f64, method: Method, tau: f64) -> Result<Run, FigureError> {
+    let p = release(Model::Relativistic, Stiffness::Plain, a, DT, method);
+    record(&p, (tau / DT).round() as u64, 1)
+}
+
+/// Mean of the full periods measured from zero crossings of x1 (NaN if none).
+pub fn measured_period(run: &Run) -> f64 {
+    let c = zero_crossings_with_velocity(run.col(Column::Tau), run.col(Column::X1), run.col(Column::V1));
+    let p = periods(&c);
+    if p.is_empty() {
+        return f64::NAN;
+    }
+    p.iter().map(|(_, t)| t).sum::<f64>() / p.len() as f64
+}
+
+/// Figure 1.1: x(tau) and v(tau) for the three amplitudes, thesis method (adaptive), with the
+/// accurate (leapfrog) runs' periods compared in the notes.
+pub fn positions_and_velocities() -> Built {
+    let tau = 30.0;
+    let mut x_fig = Figure::new(
+        "Fig. 1.1 — relativistic oscillator, position (a = 0.3, 1, 1.7)",
+        "tau (units of sqrt(m/k))",
+        "x (units of c sqrt(m/k))",
+    );
+    let mut v_fig = Figure::new(
+        "Fig. 1.1 — relativistic oscillator, velocity (a = 0.3, 1, 1.7)",
+        "tau (units of sqrt(m/k))",
+        "v / c",
+    )
+    .with_hline(1.0, "light speed")
+    .with_hline(-1.0, "");
+    let mut notes = Vec::new();
+    for (i, &a) in AMPLITUDES_1_1.iter().enumerate() {
+        let thesis = relativistic_run(a, Method::Thesis, tau)?;
+        let accurate = relativistic_run(a, Method::Accurate, tau)?;
+        let label = format!("a = {a}");
+        x_fig.series.push(Series::new(&label, thesis.xy(Column::Tau, Column::X1), SeriesStyle::solid(i)));
+        v_fig.series.push(Series::new(&label, thesis.xy(Column::Tau, Column::V1), SeriesStyle::solid(i)));
+        let t1 = exact::relativistic_period(a);
+        let (pt, pa) = (measured_period(&thesis), measured_period(&accurate));
+        notes.push(format!(
+            "a = {a}: exact T1 = {t1:.9}; measured period {pt:.9} ({}, rel. error {:.1e}) and \
+             {pa:.9} ({}, rel. error {:.1e}), dt = {DT}.",
+            method_label(&thesis.params),
+            (pt - t1).abs() / t1,
+            method_label(&accurate.params),
+            (pa - t1).abs() / t1
+        ));
+    }
+    let panels = vec![
+        Panel { suffix: "position", figure: x_fig },
+        Panel { suffix: "velocity", figure: v_fig },
+    ];
+    Ok((panels, notes))
+}
+
+/// `n` evenly spaced points of `f` on [lo, hi].
+fn curve(lo: f64, hi: f64, n: usize, f: impl Fn(f64) -> f64) -> Vec<(f64, f64)> {
+    (0..n)
+        .map(|i| {
+            let a = lo + (hi - lo) * i as f64 / (n - 1) as f64;
+            (a, f(a))
+        })
+        .collect()
+}
+
+/// Figure 1.2: the period against the amplitude: exact T1, its limits, the classical period,
+/// and periods measured from runs of the thesis method and of the accurate one.
+pub fn period_against_amplitude() -> Built {
+    let a_max = 5.0;
+    let mut fig = Figure::new(
+        "Fig. 1.2 — period of the relativistic oscillator against amplitude",
+        "release amplitude a (units of c sqrt(m/k))",
+        "period T (units of sqrt(m/k))",
+    )
+    .with_x_range(0.0, a_max)
+    .with_y_range(0.0, 25.0)
+    .with_hline(exact::classical_period(), "classical 2 pi");
+    fig.series.push(Series::new("exact T1(a)", curve(0.0, a_max, 251, exact::relativistic_period), SeriesStyle::solid(0)));
+    fig.series.push(Series::new(
+        "small a: 2 pi (1 + 3a^2/16)",
+        curve(0.0, 2.5, 126, exact::relativistic_period_small),
+        SeriesStyle::dashed(1),
+    ));
+    fig.series.push(Series::new("large a: 4a + 4/a", curve(0.8, a_max, 211, exact::relativistic_period_large), SeriesStyle::dashed(2)));
+    fig.series.push(Series::new("photon between mirrors: 4a", curve(0.0, a_max, 2, |a| 4.0 * a), SeriesStyle::dashed(3).with_width(1.0)));
+    let mut notes = Vec::new();
+    for (colour, method, marker) in [(4, Method::Thesis, Marker::Circle), (5, Method::Accurate, Marker::Cross)] {
+        let mut points = Vec::new();
+        let mut worst: f64 = 0.0;
+        for k in 1..=20 {
+            let a = 0.25 * k as f64;
+            let t1 = exact::relativistic_period(a);
+            let run = relativistic_run(a, method, 3.2 * t1)?;
+            let t = measured_period(&run);
+            worst = worst.max((t - t1).abs() / t1);
+            points.push((a, t));
+        }
+        let name = method_label(&release(Model::Relativistic, Stiffness::Plain, 1.0, DT, method));
+        notes.push(format!(
+            "Measured points ({name}, dt = {DT}, a = 0.25 ... 5): largest relative error against T1 {worst:.1e}."
+        ));
+        fig.series.push(Series::new(format!("measured ({name})"), points, SeriesStyle::markers(colour, marker)));
+    }
+    Ok((vec![Panel { suffix: "", figure: fig }], notes))
+}

@@ -1,0 +1,161 @@
+//! Chapter 2 figures: two masses, retarded Hooke force, Newtonian momentum.
+//!
+//! 2.2 a-c the trajectories for a = 0.001, 0.01, 0.05 (thesis Verlet, dt = 0.005, 35 000 steps)
+//! with the growth law as envelope; 2.3 their spectra with the no-delay frequency marked.
+//! The (b)/(c) label swap of the thesis captions is corrected (physics.md, erratum 3).
+
+use super::chapter1::Built;
+use super::runs::{max_difference, method_label, record, release, Run};
+use super::{FigureError, Panel};
+use crate::analysis::crossings::envelope;
+use crate::analysis::growth::growth_amplitude;
+use crate::analysis::spectrum::spectrum;
+use crate::charts::{Figure, Series, SeriesStyle};
+use crate::params::{Method, Model, Stiffness};
+use crate::trace::Column;
+use std::f64::consts::{PI, SQRT_2};
+
+/// The thesis's chapter 2 step and step count.
+pub const DT: f64 = 0.005;
+/// Steps of each chapter 2 run (tau = 175).
+pub const STEPS: u64 = 35_000;
+/// The three releases, in corrected panel order (a), (b), (c).
+pub const AMPLITUDES: [f64; 3] = [0.001, 0.01, 0.05];
+/// Keep every this many steps for the trajectory panels (dt_out = 0.02: ~220 points a period).
+const EVERY: u64 = 4;
+
+fn delayed_run(a: f64, method: Method, every: u64) -> Result<Run, FigureError> {
+    let p = release(Model::Delayed, Stiffness::Plain, a, DT, method);
+    record(&p, STEPS, every)
+}
+
+/// Panel letter of an amplitude (after the erratum: a = 0.01 is (b), a = 0.05 is (c)).
+fn letter(a: f64) -> &'static str {
+    match AMPLITUDES.iter().position(|&x| x == a) {
+        Some(0) => "a",
+        Some(1) => "b",
+        Some(2) => "c",
+        _ => "?",
+    }
+}
+
+/// The growth law +A(tau) and -A(tau) as two line pieces separated by a gap, drawn only while
+/// A stays below `cap` (it blows up at 3 pi / (4 a)).
+fn growth_envelope(a: f64, tau_end: f64, cap: f64) -> Vec<(f64, f64)> {
+    let n = 800;
+    let upper: Vec<(f64, f64)> = (0..=n)
+        .map(|i| tau_end * i as f64 / n as f64)
+        .map(|t| (t, growth_amplitude(a, t)))
+        .take_while(|(_, amp)| amp.is_finite() && *amp > 0.0 && *amp <= cap)
+        .collect();
+    let lower = upper.iter().map(|&(t, amp)| (t, -amp));
+    let mut out = upper.clone();
+    out.push((f64::NAN, f64::NAN));
+    out.extend(lower);
+    out
+}
+
+/// Largest |x1| of a run (finite values only).
+fn peak_abs(run: &Run) -> f64 {
+    run.col(Column::X1)
+        .iter()
+        .filter(|x| x.is_finite())
+        .fold(0.0, |m, x| m.max(x.abs()))
+}
+
+/// The measured envelope of the accurate run against the growth law at its last turning point.
+fn envelope_note(run: &Run, a: f64) -> Option<String> {
+    let env = envelope(run.col(Column::Tau), run.col(Column::X1), run.col(Column::V1));
+    let until = run.light_speed_at().unwrap_or(f64::INFINITY);
+    let &(t, amp) = env.iter().rev().find(|(t, _)| *t < until)?;
+    let law = growth_amplitude(a, t);
+    Some(format!(
+        "Growth law against the accurate run's envelope at its last turning point below light \
+         speed, tau = {t:.2}: law {law:.6}, measured {amp:.6} (relative difference {:.2e}).",
+        (law - amp).abs() / amp
+    ))
+}
+
+/// Figure 2.2 (a), (b) or (c): the delayed model released symmetrically from `a`.
+pub fn trajectories(a: f64) -> Built {
+    let thesis = delayed_run(a, Method::Thesis, EVERY)?;
+    let accurate = delayed_run(a, Method::Accurate, EVERY)?;
+    let tau_end = DT * STEPS as f64;
+    let title = format!(
+        "Fig. 2.2 ({}) — delayed force, a = {a}, dt = {DT}, {STEPS} steps",
+        letter(a)
+    );
+    let mut fig = Figure::new(title, "tau (units of sqrt(m/k))", "position (units of c sqrt(m/k))")
+        .with_x_range(0.0, tau_end);
+    let cap = 1.25 * peak_abs(&thesis).max(peak_abs(&accurate));
+    fig.series.push(Series::new("x1 (thesis Verlet)", thesis.xy(Column::Tau, Column::X1), SeriesStyle::solid(0).with_width(1.0)));
+    fig.series.push(Series::new("x2 (thesis Verlet)", thesis.xy(Column::Tau, Column::X2), SeriesStyle::solid(6).with_width(1.0)));
+    fig.series.push(Series::new("x1 (accurate RK4)", accurate.xy(Column::Tau, Column::X1), SeriesStyle::dashed(1).with_width(1.0)));
+    fig.series.push(Series::new(
+        "growth law ±a/(1 - 4 a tau/(3 pi))",
+        growth_envelope(a, tau_end, cap),
+        SeriesStyle::solid(3).with_width(1.5),
+    ));
+    if let Some(t) = thesis.light_speed_at() {
+        fig.vlines.push((t, "light speed (thesis run)".into()));
+    }
+    let tau = accurate.col(Column::Tau);
+    let until = thesis
+        .light_speed_at()
+        .into_iter()
+        .chain(accurate.light_speed_at())
+        .fold(f64::INFINITY, f64::min);
+    let diff = max_difference(tau, thesis.col(Column::X1), accurate.col(Column::X1), until);
+    let mut notes = vec![
+        thesis.ending("Thesis run"),
+        accurate.ending("Accurate run"),
+        format!(
+            "Largest |x1(thesis) - x1(accurate)| {} = {diff:.2e} (the amplitude is {:.3e}).",
+            if until.is_finite() { format!("before light speed (tau < {until:.2})") } else { "over the run".into() },
+            peak_abs(&accurate)
+        ),
+        format!("The growth law blows up at tau* = 3 pi/(4a) = {:.2}.", 3.0 * PI / (4.0 * a)),
+    ];
+    notes.extend(envelope_note(&accurate, a));
+    Ok((vec![Panel { suffix: "", figure: fig }], notes))
+}
+
+/// Figure 2.3: normalised power spectra of x1 of the three thesis runs, with the no-delay
+/// coupled frequency sqrt(2)/(2 pi) marked; peaks of thesis and accurate runs in the notes.
+pub fn spectra() -> Built {
+    let f0 = SQRT_2 / (2.0 * PI);
+    let mut fig = Figure::new(
+        "Fig. 2.3 — spectra of x1, delayed force, dt = 0.005, 35 000 steps",
+        "frequency f (cycles per unit tau)",
+        "power (normalised to its peak)",
+    )
+    .with_x_range(0.0, 0.6)
+    .with_y_range(0.0, 1.05)
+    .with_vline(f0, "f = sqrt(2)/(2 pi)");
+    let mut notes = Vec::new();
+    for (i, &a) in AMPLITUDES.iter().enumerate() {
+        let mut peaks = Vec::new();
+        for method in [Method::Thesis, Method::Accurate] {
+            let run = delayed_run(a, method, 1)?;
+            let s = spectrum(run.col(Column::X1), DT);
+            peaks.push(format!("{} {:.5}", method_label(&run.params), s.peak()));
+            if method == Method::Thesis {
+                let top = s.power.iter().copied().filter(|p| p.is_finite()).fold(0.0, f64::max);
+                let points = s
+                    .freq
+                    .iter()
+                    .zip(&s.power)
+                    .filter(|(f, _)| **f <= 0.6)
+                    .map(|(&f, &p)| (f, if top > 0.0 { p / top } else { p }))
+                    .collect();
+                fig.series.push(Series::new(format!("({}) a = {a}", letter(a)), points, SeriesStyle::solid(i)));
+            }
+        }
+        notes.push(format!(
+            "({}) a = {a}: spectral peak at f = {} (no-delay value {f0:.5}).",
+            letter(a),
+            peaks.join(", ")
+        ));
+    }
+    Ok((vec![Panel { suffix: "", figure: fig }], notes))
+}

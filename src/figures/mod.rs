@@ -1,0 +1,105 @@
+//! The thesis's figures, recomputed: runs of the core, analysis of their traces, chart
+//! `Figure`s from them, written out as CSV and SVG with an index.
+//!
+//! - [`catalogue`]: which figures exist, with the thesis's parameters and errata.
+//! - [`runs`]: recording a run into a trace (bounded, but sized to keep every row asked for).
+//! - [`chapter1`], [`chapter2`], [`chapter3`]: one builder per figure.
+//! - [`output`]: CSV, SVG and the index page.
+
+pub mod catalogue;
+pub mod chapter1;
+pub mod chapter2;
+pub mod chapter3;
+pub mod output;
+pub mod runs;
+
+use crate::charts::Figure;
+use catalogue::FigureSpec;
+use std::fmt;
+use std::path::{Path, PathBuf};
+
+/// What can stop a figure from being written.
+#[derive(Debug, Clone, PartialEq)]
+pub enum FigureError {
+    /// A run could not even start (invalid parameters: a bug in the catalogue).
+    Run(String),
+    /// The charts module could not draw a panel.
+    Chart(String),
+    /// A file could not be written: (path, reason).
+    Io(String, String),
+}
+
+impl fmt::Display for FigureError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            FigureError::Run(e) => write!(f, "a figure's run could not start: {e}"),
+            FigureError::Chart(e) => write!(f, "a figure could not be drawn: {e}"),
+            FigureError::Io(path, e) => write!(f, "cannot write {path}: {e}"),
+        }
+    }
+}
+
+impl std::error::Error for FigureError {}
+
+/// One chart of a figure; `suffix` distinguishes several panels (`position`, `velocity`).
+#[derive(Debug, Clone)]
+pub struct Panel {
+    /// Appended to the figure's file stem with a dash (empty: none).
+    pub suffix: &'static str,
+    /// The chart.
+    pub figure: Figure,
+}
+
+/// A figure recomputed: its catalogue entry, its panels and notes with computed numbers.
+#[derive(Debug, Clone)]
+pub struct Rendered {
+    /// The catalogue entry.
+    pub spec: &'static FigureSpec,
+    /// The charts.
+    pub panels: Vec<Panel>,
+    /// Lines for the index: measured values, comparisons, truncations.
+    pub notes: Vec<String>,
+}
+
+/// Recomputes one figure.
+pub fn build(spec: &'static FigureSpec) -> Result<Rendered, FigureError> {
+    let (panels, notes) = match spec.id {
+        "1.1" => chapter1::positions_and_velocities()?,
+        "1.2" => chapter1::period_against_amplitude()?,
+        "2.2a" => chapter2::trajectories(0.001)?,
+        "2.2b" => chapter2::trajectories(0.01)?,
+        "2.2c" => chapter2::trajectories(0.05)?,
+        "2.3" => chapter2::spectra()?,
+        "3.1" => chapter3::prediction()?,
+        "3.2" => chapter3::combined_trajectories()?,
+        "3.3" => chapter3::prediction_against_measured()?,
+        "3.4" => chapter3::stiffness_periods()?,
+        "3.5" => chapter3::stiffness_trajectories()?,
+        other => return Err(FigureError::Run(format!("no builder for figure {other}"))),
+    };
+    Ok(Rendered {
+        spec,
+        panels,
+        notes,
+    })
+}
+
+/// Builds and writes the figures with the given ids (all when `only` is empty) into `dir`, then
+/// `index.md`; returns every path written.
+pub fn write_all(dir: &Path, only: &[&str]) -> Result<Vec<PathBuf>, FigureError> {
+    let mut rendered = Vec::new();
+    let mut paths = Vec::new();
+    for spec in catalogue::CATALOGUE {
+        if !only.is_empty() && !only.contains(&spec.id) {
+            continue;
+        }
+        let r = build(spec)?;
+        paths.extend(output::write_rendered(dir, &r)?);
+        rendered.push(r);
+    }
+    let index = dir.join("index.md");
+    std::fs::write(&index, output::index_md(&rendered))
+        .map_err(|e| FigureError::Io(index.display().to_string(), e.to_string()))?;
+    paths.push(index);
+    Ok(paths)
+}
