@@ -47,7 +47,7 @@ impl Case {
 fn cases(quick: bool) -> Vec<Case> {
     let scale = if quick { 10 } else { 1 };
     let mut out = Vec::new();
-    for model in Model::ALL {
+    for &model in Model::ALL {
         let (a, dt, steps) = match model {
             Model::Classical | Model::Relativistic => (1.0, 0.001, 1_000_000 / scale),
             Model::Delayed => (0.01, 0.005, 35_000),
@@ -60,7 +60,14 @@ fn cases(quick: bool) -> Vec<Case> {
         };
         for &stiffness in stiffnesses {
             for &method in Method::ALL {
-                let case = Case { model, stiffness, method, a, dt, steps };
+                let case = Case {
+                    model,
+                    stiffness,
+                    method,
+                    a,
+                    dt,
+                    steps,
+                };
                 if case.params().validate().is_ok() {
                     out.push(case);
                 }
@@ -123,7 +130,11 @@ fn print_throughput(quick: bool) {
 
 /// x1 at time `tau` of a run with step `dt` (tau/dt must be whole), and the stepping time.
 fn x1_at(base: &Params, dt: f64, method: Method, tau: f64) -> Result<(f64, Duration), String> {
-    let p = Params { dt, method, ..base.clone() };
+    let p = Params {
+        dt,
+        method,
+        ..base.clone()
+    };
     let steps = (tau / dt).round() as u64;
     let mut sim = Simulation::new(&p).map_err(|e| e.to_string())?;
     let start = Instant::now();
@@ -156,11 +167,7 @@ fn print_work_error(title: &str, base: &Params, tau: f64, quick: bool) {
     for method in [Method::Thesis, Method::Accurate] {
         for &dt in dts {
             let line = match x1_at(base, dt, method, tau) {
-                Ok((x, t)) => format!(
-                    "{:.3} | {:.2e}",
-                    t.as_secs_f64() * 1e3,
-                    (x - x_ref).abs()
-                ),
+                Ok((x, t)) => format!("{:.3} | {:.2e}", t.as_secs_f64() * 1e3, (x - x_ref).abs()),
                 Err(e) => format!("- | failed: {e}"),
             };
             println!("| {method} | {dt} | {} | {line} |", (tau / dt).round());
@@ -244,11 +251,28 @@ fn print_memory(quick: bool) {
 fn main() {
     // `cargo bench` passes `--bench`; anything else we ignore except `quick`.
     let quick = std::env::args().any(|a| a == "quick");
-    println!("# springs native benchmark{}\n", if quick { " (quick)" } else { "" });
+    println!(
+        "# springs native benchmark{}\n",
+        if quick { " (quick)" } else { "" }
+    );
     print_throughput(quick);
     println!("## Work against error\n");
-    let base = |model, a| Params { model, a, ..Params::default() };
-    print_work_error("Delayed model, a = 0.01", &base(Model::Delayed, 0.01), 50.0, quick);
-    print_work_error("Combined model, a = 0.5", &base(Model::Combined, 0.5), 20.0, quick);
+    let base = |model, a| Params {
+        model,
+        a,
+        ..Params::default()
+    };
+    print_work_error(
+        "Delayed model, a = 0.01",
+        &base(Model::Delayed, 0.01),
+        50.0,
+        quick,
+    );
+    print_work_error(
+        "Combined model, a = 0.5",
+        &base(Model::Combined, 0.5),
+        20.0,
+        quick,
+    );
     print_memory(quick);
 }

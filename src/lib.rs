@@ -7,6 +7,9 @@
 pub mod web;
 
 pub mod analysis;
+/// The `springs` command-line tool (native only: it writes files and streams to stdout).
+#[cfg(not(target_arch = "wasm32"))]
+pub mod cli;
 pub mod error;
 pub mod models;
 pub mod params;

@@ -82,9 +82,7 @@ pub fn parse(
             ))
         })?;
         if parsed.given.iter().any(|(s, _)| s.name == spec.name) {
-            return Err(CliError::usage(format!(
-                "--{name} is given more than once"
-            )));
+            return Err(CliError::usage(format!("--{name} is given more than once")));
         }
         let value = match (spec.value, inline) {
             (None, None) => None,
@@ -99,11 +97,7 @@ pub fn parse(
                     i += 1;
                     Some(v.clone())
                 }
-                _ => {
-                    return Err(CliError::usage(format!(
-                        "--{name} needs a value ({what})"
-                    )))
-                }
+                _ => return Err(CliError::usage(format!("--{name} needs a value ({what})"))),
             },
         };
         parsed.given.push((spec, value));

@@ -84,9 +84,6 @@ mod tests {
     fn two_mass_columns_extend_the_one_mass_ones() {
         let names = |two| -> Vec<&str> { sample_columns(two).iter().map(|c| c.as_str()).collect() };
         assert_eq!(names(false).join(","), "tau,x1,v1,p1,energy");
-        assert_eq!(
-            names(true).join(","),
-            "tau,x1,v1,p1,energy,x2,v2,p2,r1,r2"
-        );
+        assert_eq!(names(true).join(","), "tau,x1,v1,p1,energy,x2,v2,p2,r1,r2");
     }
 }

@@ -6,7 +6,7 @@
 
 pub mod args;
 pub mod csv;
-pub mod figures_cmd;
+// pub mod figures_cmd; (wired when charts and analysis land)
 pub mod simulate;
 
 use std::ffi::OsString;
@@ -106,7 +106,9 @@ pub fn run(
     };
     match command.as_str() {
         "simulate" => simulate::main(rest, out, note),
-        "figures" => figures_cmd::main(rest, out),
+        "figures" => Err(CliError::failure(
+            "figures: not available in this build yet",
+        )),
         "--help" | "-h" | "help" => Ok(out.write_all(usage().as_bytes())?),
         "--version" | "-V" => Ok(writeln!(out, "springs {}", env!("CARGO_PKG_VERSION"))?),
         other => Err(CliError::usage(format!(

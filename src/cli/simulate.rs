@@ -230,7 +230,12 @@ mod tests {
         assert_eq!(step_count(1.0, 0.3).unwrap(), 4);
         assert_eq!(step_count(0.0, 0.1).unwrap(), 0);
         let e = step_count(1e9, 0.001).unwrap_err();
-        assert!(e.message.starts_with("tau = 1000000000: too long for dt = 0.001"));
-        assert!(step_count(-1.0, 0.1).unwrap_err().message.starts_with("tau = -1:"));
+        assert!(e
+            .message
+            .starts_with("tau = 1000000000: too long for dt = 0.001"));
+        assert!(step_count(-1.0, 0.1)
+            .unwrap_err()
+            .message
+            .starts_with("tau = -1:"));
     }
 }

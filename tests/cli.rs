@@ -1,0 +1,290 @@
+#![cfg(not(target_arch = "wasm32"))]
+//! Integration tests of the `springs` binary: CSV shape and values, error messages and exit
+//! codes, the figure files, and a closed stdout.
+
+use std::io::Read;
+use std::process::{Command, Output, Stdio};
+
+fn springs(args: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_springs"))
+        .args(args)
+        .env("RUST_BACKTRACE", "1")
+        .output()
+        .expect("the springs binary runs")
+}
+
+fn stdout(o: &Output) -> String {
+    String::from_utf8_lossy(&o.stdout).into_owned()
+}
+
+fn stderr(o: &Output) -> String {
+    String::from_utf8_lossy(&o.stderr).into_owned()
+}
+
+/// Parses CSV text into a header and rows of numbers.
+fn parse_csv(text: &str) -> (Vec<String>, Vec<Vec<f64>>) {
+    let mut lines = text.lines();
+    let header = lines
+        .next()
+        .unwrap_or("")
+        .split(',')
+        .map(String::from)
+        .collect();
+    let rows = lines
+        .map(|l| {
+            l.split(',')
+                .map(|f| f.parse::<f64>().expect("a number"))
+                .collect()
+        })
+        .collect();
+    (header, rows)
+}
+
+#[test]
+fn header_and_row_count_follow_every() {
+    let o = springs(&[
+        "simulate",
+        "--model",
+        "relativistic",
+        "--a",
+        "1",
+        "--dt",
+        "0.01",
+        "--tau",
+        "10",
+        "--every",
+        "7",
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let (header, rows) = parse_csv(&stdout(&o));
+    assert_eq!(header, ["tau", "x1", "v1", "p1", "energy"]);
+    // 1000 steps, a row at steps 0, 7, ..., 994: 143 rows.
+    assert_eq!(rows.len(), 143);
+    assert!((rows[1][0] - 0.07).abs() < 1e-12);
+    assert!(rows.iter().all(|r| r.len() == 5));
+}
+
+#[test]
+#[ignore = "two-mass models land with the core"]
+fn two_mass_rows_start_at_the_initial_conditions() {
+    let o = springs(&[
+        "simulate", "--model", "combined", "--a", "0.4", "--x2", "-0.1", "--v1", "0.2", "--v2",
+        "-0.3", "--dt", "0.01", "--tau", "1",
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let (header, rows) = parse_csv(&stdout(&o));
+    assert_eq!(header.join(","), "tau,x1,v1,p1,energy,x2,v2,p2,r1,r2");
+    assert_eq!(rows.len(), 101);
+    let first = &rows[0];
+    let p = |v: f64| v / (1.0 - v * v).sqrt();
+    assert_eq!(&first[..4], &[0.0, 0.4, 0.2, p(0.2)]);
+    assert_eq!(&first[5..8], &[-0.1, -0.3, p(-0.3)]);
+}
+
+#[test]
+#[ignore = "two-mass models land with the core"]
+fn symmetric_release_is_the_default() {
+    let o = springs(&[
+        "simulate", "--model", "delayed", "--a", "0.01", "--dt", "0.005", "--tau", "1", "--every",
+        "50",
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let (_, rows) = parse_csv(&stdout(&o));
+    assert_eq!(rows.len(), 5);
+    for r in &rows {
+        // x2 = -x1 to rounding for the symmetric release (physics.md, model 2).
+        assert!((r[1] + r[5]).abs() < 1e-15, "{r:?}");
+    }
+    assert_eq!((rows[0][1], rows[0][5]), (0.01, -0.01));
+}
+
+#[test]
+fn classical_csv_matches_a_cos_tau() {
+    let o = springs(&[
+        "simulate",
+        "--model",
+        "classical",
+        "--a",
+        "0.7",
+        "--dt",
+        "0.001",
+        "--tau",
+        "20",
+        "--every",
+        "100",
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let (_, rows) = parse_csv(&stdout(&o));
+    assert_eq!(rows.len(), 201);
+    // Leapfrog's phase error after tau = 20 at dt = 1e-3 is about a tau dt^2 / 24 = 6e-7.
+    let worst = rows
+        .iter()
+        .map(|r| {
+            (r[1] - 0.7 * r[0].cos())
+                .abs()
+                .max((r[2] + 0.7 * r[0].sin()).abs())
+        })
+        .fold(0.0, f64::max);
+    assert!(worst < 2e-6, "max deviation from a cos(tau) {worst:e}");
+    // Energy v^2/2 + x^2/2 = a^2/2 to the leapfrog's bounded error (dt^2 a^2 / 8 = 6e-8).
+    assert!(rows.iter().all(|r| (r[4] - 0.245).abs() < 2e-7));
+}
+
+/// Asserts exit code 2 and exactly one stderr line that contains `needle`.
+fn assert_rejected(args: &[&str], needle: &str) {
+    let o = springs(args);
+    let err = stderr(&o);
+    assert_eq!(o.status.code(), Some(2), "{args:?}: {err}");
+    assert_eq!(err.lines().count(), 1, "{args:?}: {err}");
+    assert!(err.contains(needle), "{args:?}: {err}");
+    assert!(
+        !err.contains("panicked") && !err.contains("backtrace"),
+        "{err}"
+    );
+    assert!(o.stdout.is_empty());
+}
+
+#[test]
+fn invalid_arguments_exit_2_with_one_line_naming_the_value() {
+    let base = [
+        "simulate",
+        "--model",
+        "relativistic",
+        "--a",
+        "1",
+        "--tau",
+        "1",
+    ];
+    let with = |extra: &[&'static str]| -> Vec<&'static str> {
+        base.iter().copied().chain(extra.iter().copied()).collect()
+    };
+    assert_rejected(
+        &with(&["--dt", "0.01", "--bogus", "1"]),
+        "unknown option --bogus",
+    );
+    assert_rejected(&with(&["--dt"]), "--dt needs a value");
+    assert_rejected(&with(&["--dt", "NaN"]), "dt = NaN");
+    assert_rejected(&with(&["--dt", "inf"]), "dt = inf");
+    assert_rejected(&with(&["--dt", "0"]), "dt = 0");
+    assert_rejected(&with(&["--dt", "-0.01"]), "dt = -0.01");
+    assert_rejected(&with(&["--dt", "0.01", "--every", "0"]), "every = 0");
+    assert_rejected(
+        &with(&["--dt", "0.01", "--method", "euler"]),
+        "method = euler",
+    );
+    assert_rejected(
+        &[
+            "simulate", "--model", "newton", "--a", "1", "--dt", "0.01", "--tau", "1",
+        ],
+        "model = newton",
+    );
+    assert_rejected(
+        &[
+            "simulate",
+            "--model",
+            "classical",
+            "--a",
+            "1",
+            "--dt",
+            "0.001",
+            "--tau",
+            "1e9",
+        ],
+        "tau = 1000000000: too long",
+    );
+    assert_rejected(
+        &[
+            "simulate",
+            "--model",
+            "classical",
+            "--a",
+            "inf",
+            "--dt",
+            "0.001",
+            "--tau",
+            "1",
+        ],
+        "a = inf",
+    );
+    assert_rejected(
+        &[
+            "simulate", "--model", "delayed", "--a", "0.1", "--dt", "0.01", "--tau", "1",
+            "--method", "leapfrog",
+        ],
+        "method = leapfrog",
+    );
+    assert_rejected(
+        &[
+            "simulate",
+            "--model",
+            "relativistic",
+            "--a",
+            "1",
+            "--dt",
+            "0.01",
+        ],
+        "--tau is required",
+    );
+    assert_rejected(&["frobnicate"], "unknown command 'frobnicate'");
+    assert_rejected(&[], "missing command");
+}
+
+#[test]
+#[ignore = "figures land with charts and analysis"]
+fn unwritable_out_dir_is_rejected() {
+    let file = std::env::temp_dir().join(format!("springs-cli-test-file-{}", std::process::id()));
+    std::fs::write(&file, b"not a directory").unwrap();
+    let target = file.join("figures");
+    assert_rejected(&["figures", "--out", target.to_str().unwrap()], "out = ");
+    std::fs::remove_file(&file).unwrap();
+}
+
+#[test]
+#[ignore = "figures land with charts and analysis"]
+fn help_is_printed_on_stdout() {
+    for args in [
+        &["--help"][..],
+        &["simulate", "--help"],
+        &["figures", "--help"],
+    ] {
+        let o = springs(args);
+        assert!(o.status.success(), "{args:?}");
+        assert!(stdout(&o).contains("springs"), "{args:?}");
+        assert!(o.stderr.is_empty());
+    }
+    assert!(stdout(&springs(&["simulate", "--help"])).contains("--every"));
+}
+
+#[test]
+fn a_closed_stdout_ends_the_run_quietly() {
+    let mut child = Command::new(env!("CARGO_BIN_EXE_springs"))
+        .args([
+            "simulate",
+            "--model",
+            "relativistic",
+            "--a",
+            "1",
+            "--dt",
+            "0.0001",
+            "--tau",
+            "5000",
+        ])
+        .env("RUST_BACKTRACE", "1")
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .unwrap();
+    let mut head = [0u8; 4096];
+    let mut pipe = child.stdout.take().unwrap();
+    pipe.read_exact(&mut head).unwrap();
+    drop(pipe);
+    let out = child.wait_with_output().unwrap();
+    let err = stderr(&out);
+    assert!(
+        out.status.success(),
+        "status {:?}, stderr {err}",
+        out.status
+    );
+    assert!(err.is_empty(), "{err}");
+    assert!(String::from_utf8_lossy(&head).starts_with("tau,x1,v1,p1,energy\n0.0,1.0,"));
+}
