@@ -9,8 +9,10 @@
 //! - [`spectrum`]: windowed power spectrum of a sampled position and its peak frequency.
 //! - [`growth`]: the first-order growth law of the delayed (Newtonian) model.
 //! - [`prediction`]: chapter 3's period predictions for the combined model.
+//! - [`adiabatic`]: the first-order adiabatic growth law behind one of those predictions.
 //! - [`units`]: conversion of nondimensional values to SI for a chosen mass and spring.
 
+pub mod adiabatic;
 pub mod crossings;
 pub mod exact;
 pub mod growth;
