@@ -12,6 +12,9 @@ pub mod charts;
 #[cfg(not(target_arch = "wasm32"))]
 pub mod cli;
 pub mod error;
+/// The thesis's figures recomputed and written as CSV and SVG (native only: it writes files).
+#[cfg(not(target_arch = "wasm32"))]
+pub mod figures;
 pub mod models;
 pub mod params;
 pub mod simulation;

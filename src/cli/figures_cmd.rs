@@ -101,7 +101,9 @@ mod tests {
         assert_eq!(selection(Some("1.1, 2.2b")).unwrap(), ["1.1", "2.2b"]);
         assert!(selection(None).unwrap().is_empty());
         let e = selection(Some("1.1,4.4")).unwrap_err();
-        assert!(e.message.starts_with("only = 1.1,4.4: unknown figure '4.4'"));
+        assert!(e
+            .message
+            .starts_with("only = 1.1,4.4: unknown figure '4.4'"));
     }
 
     #[test]

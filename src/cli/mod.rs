@@ -6,7 +6,7 @@
 
 pub mod args;
 pub mod csv;
-// pub mod figures_cmd; (wired when charts and analysis land)
+pub mod figures_cmd;
 pub mod simulate;
 
 use std::ffi::OsString;
@@ -106,9 +106,7 @@ pub fn run(
     };
     match command.as_str() {
         "simulate" => simulate::main(rest, out, note),
-        "figures" => Err(CliError::failure(
-            "figures: not available in this build yet",
-        )),
+        "figures" => figures_cmd::main(rest, out),
         "--help" | "-h" | "help" => Ok(out.write_all(usage().as_bytes())?),
         "--version" | "-V" => Ok(writeln!(out, "springs {}", env!("CARGO_PKG_VERSION"))?),
         other => Err(CliError::usage(format!(

@@ -25,7 +25,8 @@ pub struct FigureSpec {
 }
 
 /// Erratum 3 of physics.md: the captions of figures 2.2 and 2.3 swap the labels (b) and (c).
-pub const LABEL_SWAP: &str = "The thesis captions list (a) a = 0.001, (b) a = 0.050, (c) a = 0.01. \
+pub const LABEL_SWAP: &str =
+    "The thesis captions list (a) a = 0.001, (b) a = 0.050, (c) a = 0.01. \
     Over 35 000 steps of 0.005 the a = 0.01 run grows about fourfold and stays below light speed \
     while the a = 0.05 run passes light speed near tau = 48.5 and turns erratic, so the drawn \
     panels are (b) a = 0.01 and (c) a = 0.05: the labels (b) and (c) are swapped. \

@@ -27,7 +27,11 @@ fn relativistic_run(a: f64, method: Method, tau: f64) -> Result<Run, FigureError
 
 /// Mean of the full periods measured from zero crossings of x1 (NaN if none).
 pub fn measured_period(run: &Run) -> f64 {
-    let c = zero_crossings_with_velocity(run.col(Column::Tau), run.col(Column::X1), run.col(Column::V1));
+    let c = zero_crossings_with_velocity(
+        run.col(Column::Tau),
+        run.col(Column::X1),
+        run.col(Column::V1),
+    );
     let p = periods(&c);
     if p.is_empty() {
         return f64::NAN;
@@ -56,8 +60,16 @@ pub fn positions_and_velocities() -> Built {
         let thesis = relativistic_run(a, Method::Thesis, tau)?;
         let accurate = relativistic_run(a, Method::Accurate, tau)?;
         let label = format!("a = {a}");
-        x_fig.series.push(Series::new(&label, thesis.xy(Column::Tau, Column::X1), SeriesStyle::solid(i)));
-        v_fig.series.push(Series::new(&label, thesis.xy(Column::Tau, Column::V1), SeriesStyle::solid(i)));
+        x_fig.series.push(Series::new(
+            &label,
+            thesis.xy(Column::Tau, Column::X1),
+            SeriesStyle::solid(i),
+        ));
+        v_fig.series.push(Series::new(
+            &label,
+            thesis.xy(Column::Tau, Column::V1),
+            SeriesStyle::solid(i),
+        ));
         let t1 = exact::relativistic_period(a);
         let (pt, pa) = (measured_period(&thesis), measured_period(&accurate));
         notes.push(format!(
@@ -70,8 +82,14 @@ pub fn positions_and_velocities() -> Built {
         ));
     }
     let panels = vec![
-        Panel { suffix: "position", figure: x_fig },
-        Panel { suffix: "velocity", figure: v_fig },
+        Panel {
+            suffix: "position",
+            figure: x_fig,
+        },
+        Panel {
+            suffix: "velocity",
+            figure: v_fig,
+        },
     ];
     Ok((panels, notes))
 }
@@ -98,16 +116,31 @@ pub fn period_against_amplitude() -> Built {
     .with_x_range(0.0, a_max)
     .with_y_range(0.0, 25.0)
     .with_hline(exact::classical_period(), "classical 2 pi");
-    fig.series.push(Series::new("exact T1(a)", curve(0.0, a_max, 251, exact::relativistic_period), SeriesStyle::solid(0)));
+    fig.series.push(Series::new(
+        "exact T1(a)",
+        curve(0.0, a_max, 251, exact::relativistic_period),
+        SeriesStyle::solid(0),
+    ));
     fig.series.push(Series::new(
         "small a: 2 pi (1 + 3a^2/16)",
-        curve(0.0, 2.5, 126, exact::relativistic_period_small),
+        curve(0.0, 2.0, 101, exact::relativistic_period_small),
         SeriesStyle::dashed(1),
     ));
-    fig.series.push(Series::new("large a: 4a + 4/a", curve(0.8, a_max, 211, exact::relativistic_period_large), SeriesStyle::dashed(2)));
-    fig.series.push(Series::new("photon between mirrors: 4a", curve(0.0, a_max, 2, |a| 4.0 * a), SeriesStyle::dashed(3).with_width(1.0)));
+    fig.series.push(Series::new(
+        "large a: 4a + 4/a",
+        curve(1.0, a_max, 201, exact::relativistic_period_large),
+        SeriesStyle::dashed(2),
+    ));
+    fig.series.push(Series::new(
+        "photon between mirrors: 4a",
+        curve(0.0, a_max, 2, |a| 4.0 * a),
+        SeriesStyle::dashed(3).with_width(1.0),
+    ));
     let mut notes = Vec::new();
-    for (colour, method, marker) in [(4, Method::Thesis, Marker::Circle), (5, Method::Accurate, Marker::Cross)] {
+    for (colour, method, marker) in [
+        (4, Method::Thesis, Marker::Circle),
+        (5, Method::Accurate, Marker::Cross),
+    ] {
         let mut points = Vec::new();
         let mut worst: f64 = 0.0;
         for k in 1..=20 {
@@ -118,11 +151,27 @@ pub fn period_against_amplitude() -> Built {
             worst = worst.max((t - t1).abs() / t1);
             points.push((a, t));
         }
-        let name = method_label(&release(Model::Relativistic, Stiffness::Plain, 1.0, DT, method));
+        let name = method_label(&release(
+            Model::Relativistic,
+            Stiffness::Plain,
+            1.0,
+            DT,
+            method,
+        ));
         notes.push(format!(
             "Measured points ({name}, dt = {DT}, a = 0.25 ... 5): largest relative error against T1 {worst:.1e}."
         ));
-        fig.series.push(Series::new(format!("measured ({name})"), points, SeriesStyle::markers(colour, marker)));
+        fig.series.push(Series::new(
+            format!("measured ({name})"),
+            points,
+            SeriesStyle::markers(colour, marker),
+        ));
     }
-    Ok((vec![Panel { suffix: "", figure: fig }], notes))
+    Ok((
+        vec![Panel {
+            suffix: "",
+            figure: fig,
+        }],
+        notes,
+    ))
 }

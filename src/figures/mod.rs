@@ -8,8 +8,8 @@
 
 pub mod catalogue;
 pub mod chapter1;
-pub mod chapter2;
-pub mod chapter3;
+// pub mod chapter2;
+// pub mod chapter3;
 pub mod output;
 pub mod runs;
 
@@ -61,27 +61,35 @@ pub struct Rendered {
     pub notes: Vec<String>,
 }
 
-/// Recomputes one figure.
-pub fn build(spec: &'static FigureSpec) -> Result<Rendered, FigureError> {
-    let (panels, notes) = match spec.id {
-        "1.1" => chapter1::positions_and_velocities()?,
-        "1.2" => chapter1::period_against_amplitude()?,
-        "2.2a" => chapter2::trajectories(0.001)?,
-        "2.2b" => chapter2::trajectories(0.01)?,
-        "2.2c" => chapter2::trajectories(0.05)?,
-        "2.3" => chapter2::spectra()?,
-        "3.1" => chapter3::prediction()?,
-        "3.2" => chapter3::combined_trajectories()?,
-        "3.3" => chapter3::prediction_against_measured()?,
-        "3.4" => chapter3::stiffness_periods()?,
-        "3.5" => chapter3::stiffness_trajectories()?,
-        other => return Err(FigureError::Run(format!("no builder for figure {other}"))),
+/// The builder of the figure with thesis number `id`.
+fn builder(id: &str) -> Option<fn() -> chapter1::Built> {
+    Some(match id {
+        "1.1" => chapter1::positions_and_velocities,
+        "1.2" => chapter1::period_against_amplitude,
+        // "2.2a" => || chapter2::trajectories(0.001),
+        // "2.2b" => || chapter2::trajectories(0.01),
+        // "2.2c" => || chapter2::trajectories(0.05),
+        // "2.3" => chapter2::spectra,
+        // "3.1" => chapter3::prediction,
+        // "3.2" => chapter3::combined_trajectories,
+        // "3.3" => chapter3::prediction_against_measured,
+        // "3.4" => chapter3::stiffness_periods,
+        // "3.5" => chapter3::stiffness_trajectories,
+        _ => return None,
+    })
+}
+
+/// Recomputes one figure (`None`: this build has no builder for it yet).
+pub fn build(spec: &'static FigureSpec) -> Result<Option<Rendered>, FigureError> {
+    let Some(make) = builder(spec.id) else {
+        return Ok(None);
     };
-    Ok(Rendered {
+    let (panels, notes) = make()?;
+    Ok(Some(Rendered {
         spec,
         panels,
         notes,
-    })
+    }))
 }
 
 /// Builds and writes the figures with the given ids (all when `only` is empty) into `dir`, then
@@ -93,7 +101,9 @@ pub fn write_all(dir: &Path, only: &[&str]) -> Result<Vec<PathBuf>, FigureError>
         if !only.is_empty() && !only.contains(&spec.id) {
             continue;
         }
-        let r = build(spec)?;
+        let Some(r) = build(spec)? else {
+            continue;
+        };
         paths.extend(output::write_rendered(dir, &r)?);
         rendered.push(r);
     }

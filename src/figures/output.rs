@@ -71,7 +71,8 @@ pub fn panel_stem(stem: &str, panel: &Panel) -> String {
 }
 
 fn write(path: PathBuf, text: &str) -> Result<PathBuf, FigureError> {
-    fs::write(&path, text).map_err(|e| FigureError::Io(path.display().to_string(), e.to_string()))?;
+    fs::write(&path, text)
+        .map_err(|e| FigureError::Io(path.display().to_string(), e.to_string()))?;
     Ok(path)
 }
 
@@ -80,16 +81,26 @@ pub fn write_rendered(dir: &Path, r: &Rendered) -> Result<Vec<PathBuf>, FigureEr
     let mut paths = Vec::new();
     for panel in &r.panels {
         let stem = panel_stem(r.spec.stem, panel);
-        paths.push(write(dir.join(format!("{stem}.csv")), &figure_csv(&panel.figure))?);
-        paths.push(write(dir.join(format!("{stem}.svg")), &figure_svg(&panel.figure)?)?);
+        paths.push(write(
+            dir.join(format!("{stem}.csv")),
+            &figure_csv(&panel.figure),
+        )?);
+        paths.push(write(
+            dir.join(format!("{stem}.svg")),
+            &figure_svg(&panel.figure)?,
+        )?);
     }
     Ok(paths)
 }
 
 /// The reference lines of a panel, in words.
 fn reference_lines(fig: &Figure) -> Vec<String> {
-    let v = fig.vlines.iter().map(|(x, l)| format!("x = {x:.6} ({l})"));
-    let h = fig.hlines.iter().map(|(y, l)| format!("y = {y:.6} ({l})"));
+    let words = |axis: &str, at: f64, label: &str| match label {
+        "" => format!("{axis} = {at:.6}"),
+        l => format!("{axis} = {at:.6} ({l})"),
+    };
+    let v = fig.vlines.iter().map(|(x, l)| words("x", *x, l));
+    let h = fig.hlines.iter().map(|(y, l)| words("y", *y, l));
     v.chain(h).collect()
 }
 
@@ -150,15 +161,27 @@ mod tests {
 
     #[test]
     fn csv_is_long_form_with_quoted_labels() {
-        let fig = Figure::new("t", "x", "y")
-            .with_series(Series::new("a, b", vec![(0.0, 1.5), (0.1, f64::NAN)], SeriesStyle::solid(0)));
-        assert_eq!(figure_csv(&fig), "series,x,y\n\"a, b\",0.0,1.5\n\"a, b\",0.1,NaN\n");
+        let fig = Figure::new("t", "x", "y").with_series(Series::new(
+            "a, b",
+            vec![(0.0, 1.5), (0.1, f64::NAN)],
+            SeriesStyle::solid(0),
+        ));
+        assert_eq!(
+            figure_csv(&fig),
+            "series,x,y\n\"a, b\",0.0,1.5\n\"a, b\",0.1,NaN\n"
+        );
     }
 
     #[test]
     fn svg_of_a_long_series_has_a_path_and_stays_small() {
-        let points: Vec<(f64, f64)> = (0..200_000).map(|i| (i as f64 * 1e-3, (i as f64 * 1e-3).sin())).collect();
-        let fig = Figure::new("sine", "tau", "x").with_series(Series::new("x", points, SeriesStyle::solid(0)));
+        let points: Vec<(f64, f64)> = (0..200_000)
+            .map(|i| (i as f64 * 1e-3, (i as f64 * 1e-3).sin()))
+            .collect();
+        let fig = Figure::new("sine", "tau", "x").with_series(Series::new(
+            "x",
+            points,
+            SeriesStyle::solid(0),
+        ));
         let svg = figure_svg(&fig).unwrap();
         assert!(svg.contains("<path") || svg.contains("<polyline"));
         assert!(svg.len() < 400_000, "{} bytes", svg.len());

@@ -38,7 +38,7 @@ pub fn release(model: Model, stiffness: Stiffness, a: f64, dt: f64, method: Meth
 /// The method as asked and, when it differs, as resolved for the model ("thesis (adaptive)").
 pub fn method_label(p: &Params) -> String {
     match p.resolved_method() {
-        Ok(m) if m != p.method => format!("{} ({m})", p.method),
+        Ok(m) if m != p.method => format!("{}: {m}", p.method),
         _ => p.method.to_string(),
     }
 }
@@ -77,7 +77,11 @@ impl Run {
 
     /// Points (column x, column y) for a chart series.
     pub fn xy(&self, x: Column, y: Column) -> Vec<(f64, f64)> {
-        self.col(x).iter().copied().zip(self.col(y).iter().copied()).collect()
+        self.col(x)
+            .iter()
+            .copied()
+            .zip(self.col(y).iter().copied())
+            .collect()
     }
 
     /// When a mass first reached light speed, if it did.
@@ -137,7 +141,13 @@ mod tests {
 
     #[test]
     fn records_every_nth_sample_from_zero() {
-        let p = release(Model::Classical, Stiffness::Plain, 0.5, 0.01, Method::Accurate);
+        let p = release(
+            Model::Classical,
+            Stiffness::Plain,
+            0.5,
+            0.01,
+            Method::Accurate,
+        );
         let run = record(&p, 1000, 10).unwrap();
         assert_eq!(run.trace.len(), 101);
         let tau = run.col(Column::Tau);
@@ -151,7 +161,13 @@ mod tests {
     #[test]
     fn max_difference_stops_at_until() {
         let tau = [0.0, 1.0, 2.0];
-        assert_eq!(max_difference(&tau, &[0.0, 1.0, 5.0], &[0.0, 0.5, 0.0], 1.5), 0.5);
-        assert_eq!(max_difference(&tau, &[0.0, 1.0, 5.0], &[0.0, 0.5, 0.0], f64::INFINITY), 5.0);
+        assert_eq!(
+            max_difference(&tau, &[0.0, 1.0, 5.0], &[0.0, 0.5, 0.0], 1.5),
+            0.5
+        );
+        assert_eq!(
+            max_difference(&tau, &[0.0, 1.0, 5.0], &[0.0, 0.5, 0.0], f64::INFINITY),
+            5.0
+        );
     }
 }
