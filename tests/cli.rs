@@ -230,7 +230,6 @@ fn invalid_arguments_exit_2_with_one_line_naming_the_value() {
 }
 
 #[test]
-#[ignore = "figures land with charts and analysis"]
 fn unwritable_out_dir_is_rejected() {
     let file = std::env::temp_dir().join(format!("springs-cli-test-file-{}", std::process::id()));
     std::fs::write(&file, b"not a directory").unwrap();
@@ -240,7 +239,6 @@ fn unwritable_out_dir_is_rejected() {
 }
 
 #[test]
-#[ignore = "figures land with charts and analysis"]
 fn help_is_printed_on_stdout() {
     for args in [
         &["--help"][..],
@@ -287,4 +285,55 @@ fn a_closed_stdout_ends_the_run_quietly() {
     );
     assert!(err.is_empty(), "{err}");
     assert!(String::from_utf8_lossy(&head).starts_with("tau,x1,v1,p1,energy\n0.0,1.0,"));
+}
+
+/// Every file `springs figures` must write.
+const FIGURE_FILES: &[&str] = &[
+    "fig-1-1-position",
+    "fig-1-1-velocity",
+    "fig-1-2",
+    "fig-2-2a",
+    "fig-2-2b",
+    "fig-2-2c",
+    "fig-2-3",
+    "fig-3-1",
+    "fig-3-2",
+    "fig-3-3",
+    "fig-3-4",
+    "fig-3-5",
+];
+
+#[test]
+#[ignore = "chapters 2 and 3 land with the two-mass core and the analysis"]
+fn figures_writes_every_file_with_real_content() {
+    let dir = std::env::temp_dir().join(format!("springs-figures-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    let o = springs(&["figures", "--out", dir.to_str().unwrap()]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    for stem in FIGURE_FILES {
+        let svg = std::fs::read_to_string(dir.join(format!("{stem}.svg"))).expect(stem);
+        assert!(
+            svg.starts_with("<svg") || svg.starts_with("<?xml"),
+            "{stem}"
+        );
+        // Data lines are drawn as paths or polylines; a real figure has many points in them.
+        let lines = svg.matches("<path").count() + svg.matches("<polyline").count();
+        assert!(lines >= 3, "{stem}.svg has {lines} lines");
+        assert!(svg.len() > 5_000, "{stem}.svg is only {} bytes", svg.len());
+        let csv = std::fs::read_to_string(dir.join(format!("{stem}.csv"))).expect(stem);
+        assert!(csv.starts_with("series,x,y\n"), "{stem}.csv");
+        assert!(csv.lines().count() > 20, "{stem}.csv");
+    }
+    let index = std::fs::read_to_string(dir.join("index.md")).unwrap();
+    for stem in FIGURE_FILES {
+        assert!(
+            index.contains(&format!("({stem}.svg)")),
+            "index lists {stem}"
+        );
+    }
+    assert!(
+        index.contains("Erratum applied"),
+        "the (b)/(c) swap is noted"
+    );
+    std::fs::remove_dir_all(&dir).unwrap();
 }
