@@ -5,8 +5,10 @@
 //! H = gamma + x^2 is the undelayed two-mass Hamiltonian per mass. Averaging over one
 //! period T2(A) of the undelayed motion, with H = 1 + A^2 at the turning points, gives
 //!
-//!     dA/dtau = 4 / (A T2(A)) Integral_0^A x v(x) dx,
-//!     gamma(x) = 1 + A^2 - x^2,  v = sqrt(1 - 1/gamma^2)          (`shared/physics.md`).
+//! ```text
+//! dA/dtau = 4 / (A T2(A)) Integral_0^A x v(x) dx,
+//! gamma(x) = 1 + A^2 - x^2,  v = sqrt(1 - 1/gamma^2)          (shared/physics.md).
+//! ```
 //!
 //! Assumptions: the delay (about 2|x|) short against the period and the amplitude nearly
 //! constant over one period. Both hold for A << 1, where the law reduces to the growth law

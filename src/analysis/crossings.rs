@@ -71,14 +71,14 @@ pub fn envelope(tau: &[f64], x: &[f64], v: &[f64]) -> Vec<(f64, f64)> {
         .collect()
 }
 
-/// Half-period series from consecutive zero crossings: (mid time, c[i+1] - c[i]).
+/// Half-period series from consecutive zero crossings: (mid time, `c[i+1] - c[i]`).
 ///
 /// Pairs that are not finite and increasing are skipped.
 pub fn half_periods(crossings: &[f64]) -> Vec<(f64, f64)> {
     spaced_differences(crossings, 1)
 }
 
-/// Full-period series from every other zero crossing: (mid time, c[i+2] - c[i]).
+/// Full-period series from every other zero crossing: (mid time, `c[i+2] - c[i]`).
 ///
 /// Pairs that are not finite and increasing are skipped.
 pub fn periods(crossings: &[f64]) -> Vec<(f64, f64)> {

@@ -13,8 +13,9 @@
 use super::quadrature::GaussLegendre;
 use std::f64::consts::{PI, SQRT_2};
 
-/// Node count for [`relativistic_period`]: the quadrature error is below 1e-15 relative
-/// up to a = 10 and below 1e-12 up to a = 30 at this count (see the convergence test).
+/// Default node count for [`relativistic_period_quadrature`]. Measured relative error
+/// against the elliptic form at this count: <= 1e-15 for a <= 30, 2e-11 at a = 100
+/// (at 16 nodes: 2e-16 at a = 1.7, 1e-9 at a = 10; at 96 nodes: < 1e-15 at a = 100).
 pub const PERIOD_NODES: usize = 48;
 
 /// Period of the classical oscillator x'' = -x: 2 pi for every amplitude.

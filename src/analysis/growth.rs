@@ -5,7 +5,9 @@
 //! x'' + 2x = 2|x| v, a negative damping; averaging the energy gain over one cycle of the
 //! undelayed motion (angular frequency sqrt(2)) gives
 //!
-//!     dA/dtau = 4 A^2 / (3 pi)   =>   A(tau) = a / (1 - 4 a tau / (3 pi))
+//! ```text
+//! dA/dtau = 4 A^2 / (3 pi)   =>   A(tau) = a / (1 - 4 a tau / (3 pi))
+//! ```
 //!
 //! for the mass amplitude A (`shared/physics.md`; not in Clark 2011, whose chapter 2 shows
 //! the growth numerically). It assumes A << 1 (speeds well below light) and slow growth
