@@ -12,7 +12,9 @@
 //!   the same recipe to a measured envelope, which is literally what the thesis did.
 //! - The first-order adiabatic law of [`super::adiabatic`] ([`adiabatic_prediction`]):
 //!   the averaging done for the combined model itself, so it stays finite and includes
-//!   the relativistic slowing of the growth.
+//!   the relativistic slowing of the growth. It is quantitative only while A < ~0.1 (see
+//!   that module); for the thesis's a = 0.5 both predictions overshoot the measured period
+//!   growth (the thesis reports a qualitative match with quantitative differences).
 //!
 //! Rest-frame stiffness: the adiabatic law carries over exactly (see [`super::adiabatic`]).
 //! For the thesis's recipe the analogue is the same Newtonian growth law read through the
