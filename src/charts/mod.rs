@@ -4,8 +4,43 @@
 //! Live plots draw in two layers: [`draw_axes`] (title, legend, mesh, labels, reference lines:
 //! text is what costs, so only when the ranges change) returns a [`Frame`], and [`draw_series`]
 //! redraws the data over that frame every animation frame, on an overlay canvas.
-//! [`reduce_to_columns`] keeps long series to a few points per pixel column and
+//! [`ColumnReducer`] (or [`reduce_xy`]) keeps long series to a few points per pixel column and
 //! [`LiveRanges`] grows the axes in nice steps so they are rarely redrawn.
+//!
+//! A file or an export:
+//! ```
+//! use relativistic_springs::charts::{position_velocity, to_svg};
+//! let tau: Vec<f64> = (0..100).map(|i| i as f64 * 0.1).collect();
+//! let x: Vec<f64> = tau.iter().map(|t| t.cos()).collect();
+//! let v: Vec<f64> = tau.iter().map(|t| -t.sin()).collect();
+//! let svg = to_svg(&position_velocity(&tau, &x, &v), 800, 400).unwrap();
+//! assert!(svg.contains("Position and velocity"));
+//! ```
+//!
+//! A live plot, one frame (`axes` and `overlay` are two stacked canvases of the same size;
+//! here SVG stands in for `CanvasBackend`):
+//! ```
+//! use plotters::prelude::*;
+//! use relativistic_springs::charts::*;
+//! let (tau, x) = (vec![0.0, 0.5, 1.0], vec![0.3, 0.26, 0.16]);
+//! let (mut a, mut b) = (String::new(), String::new());
+//! let axes = SVGBackend::with_string(&mut a, (800, 400)).into_drawing_area();
+//! let overlay = SVGBackend::with_string(&mut b, (800, 400)).into_drawing_area();
+//! let theme = Theme::light().with_scale(1.0); // the canvas's devicePixelRatio
+//! let (mut live, mut reducer, mut frame) = (LiveRanges::new(), ColumnReducer::new(), None);
+//! // every animation frame: grow the x axis first, and reduce over the axis range (stable,
+//! // so the reducer only reads new rows), then let the y axis follow the reduced data
+//! let grew = live.x.update(tau[0], tau[tau.len() - 1]);
+//! let x_range = live.x.range().unwrap_or((0.0, 1.0));
+//! let width = frame.as_ref().map_or(800, |f: &Frame| f.plot_width());
+//! let mut fig = line_figure("Position", "time τ", "x", &[]);
+//! fig.series.push(Series::new("x", reducer.update(&tau, &x, x_range, width), SeriesStyle::solid(0)));
+//! if live.fit(&mut fig) || grew || frame.is_none() {
+//!     frame = Some(draw_axes(&fig, &axes, &theme).unwrap()); // rare: ranges changed
+//! }
+//! // clear the overlay canvas here (ctx.clearRect), then:
+//! draw_series(&fig, &overlay, frame.as_ref().unwrap(), &theme).unwrap();
+//! ```
 
 mod axes;
 mod builders;
@@ -25,7 +60,7 @@ pub use builders::{
 pub use error::ChartError;
 pub use figure::{Figure, Marker, Series, SeriesStyle};
 pub use range::{data_bounds, nice_bounds, nice_step, AxisRange, GrowingRange, LiveRanges};
-pub use reduce::{reduce_to_columns, reduce_xy};
+pub use reduce::{reduce_to_columns, reduce_xy, ColumnReducer};
 pub use render::{draw, draw_axes, draw_series, to_svg, to_svg_with, Frame};
 pub use spacetime::{light_signals, spacetime, LightSignal, WINDOW_CROSSINGS};
 pub use theme::{contrast_ratio, Theme, OKABE_ITO};

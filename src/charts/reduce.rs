@@ -17,106 +17,219 @@ pub fn reduce_to_columns(
     x_range: (f64, f64),
     pixel_width: u32,
 ) -> Vec<(f64, f64)> {
-    reduce_by(points.len(), |i| points[i], x_range, pixel_width)
+    let Some(columns) = Columns::new(x_range, pixel_width) else {
+        return points.to_vec();
+    };
+    let mut state = State::new(columns);
+    points
+        .iter()
+        .enumerate()
+        .for_each(|(i, p)| state.push(i, *p));
+    state.finish()
 }
 
 /// `reduce_to_columns` on two columns (a trace's struct of arrays), without zipping them first;
 /// the longer column is cut to the shorter's length.
 pub fn reduce_xy(x: &[f64], y: &[f64], x_range: (f64, f64), pixel_width: u32) -> Vec<(f64, f64)> {
-    reduce_by(x.len().min(y.len()), |i| (x[i], y[i]), x_range, pixel_width)
+    let Some(columns) = Columns::new(x_range, pixel_width) else {
+        return x.iter().copied().zip(y.iter().copied()).collect();
+    };
+    let mut state = State::new(columns);
+    for (i, p) in x.iter().copied().zip(y.iter().copied()).enumerate() {
+        state.push(i, p);
+    }
+    state.finish()
 }
 
-fn reduce_by<F: Fn(usize) -> (f64, f64)>(
-    n: usize,
-    point: F,
-    x_range: (f64, f64),
-    pixel_width: u32,
-) -> Vec<(f64, f64)> {
-    let (lo, hi) = x_range;
-    if !(lo.is_finite() && hi.is_finite() && lo < hi && (hi - lo).is_finite()) || pixel_width == 0 {
-        return (0..n).map(point).collect();
+/// `reduce_xy` for a series that grows between calls (a live trace): it keeps the reduced
+/// columns and reads only the new rows, so a frame costs O(new rows), not O(all rows).
+///
+/// It starts over by itself when the range or width changes, when the columns got shorter,
+/// or when the last row it read is no longer where it was (a trace that halved itself).
+#[derive(Debug, Clone, Default)]
+pub struct ColumnReducer {
+    state: Option<State>,
+    read: usize,
+    last_x: f64,
+}
+
+impl ColumnReducer {
+    /// A reducer that has read nothing.
+    pub fn new() -> ColumnReducer {
+        ColumnReducer::default()
     }
-    let mut out = Vec::with_capacity(n.min(4 * pixel_width as usize + 16));
-    let mut run: Option<Run> = None;
-    for i in 0..n {
-        let (x, y) = point(i);
-        if !(x.is_finite() && y.is_finite()) {
-            if let Some(r) = run.take() {
-                r.emit(&point, &mut out);
-            }
-            if out.last().is_some_and(|p: &(f64, f64)| !p.0.is_nan()) {
-                out.push((f64::NAN, f64::NAN));
-            }
-            continue;
-        }
-        let c = column_of(x, x_range, pixel_width);
-        match run.as_mut() {
-            Some(r) if r.column == c => r.add(i, y),
+
+    /// Reads the rows added since the last call and returns the reduced series, the same as
+    /// `reduce_xy(x, y, x_range, pixel_width)` would.
+    pub fn update(
+        &mut self,
+        x: &[f64],
+        y: &[f64],
+        x_range: (f64, f64),
+        pixel_width: u32,
+    ) -> Vec<(f64, f64)> {
+        let Some(columns) = Columns::new(x_range, pixel_width) else {
+            self.state = None;
+            return reduce_xy(x, y, x_range, pixel_width);
+        };
+        let n = x.len().min(y.len());
+        let same_rows = self.read <= n
+            && (self.read == 0 || x[self.read - 1].to_bits() == self.last_x.to_bits());
+        match &self.state {
+            Some(s) if s.columns == columns && same_rows => {}
             _ => {
-                if let Some(r) = run.replace(Run::start(c, i, y)) {
-                    r.emit(&point, &mut out);
+                self.state = Some(State::new(columns));
+                self.read = 0;
+            }
+        }
+        let Some(state) = self.state.as_mut() else {
+            return Vec::new();
+        };
+        for i in self.read..n {
+            state.push(i, (x[i], y[i]));
+        }
+        if n > 0 {
+            self.read = n;
+            self.last_x = x[n - 1];
+        }
+        state.snapshot()
+    }
+}
+
+/// The mapping from x to pixel columns.
+#[derive(Debug, Clone, Copy, PartialEq)]
+struct Columns {
+    lo: f64,
+    hi: f64,
+    per_unit: f64,
+    width: i64,
+}
+
+impl Columns {
+    fn new((lo, hi): (f64, f64), width: u32) -> Option<Columns> {
+        let per_unit = f64::from(width) / (hi - lo);
+        let ok = lo.is_finite() && hi.is_finite() && lo < hi && per_unit.is_finite();
+        (ok && width > 0).then_some(Columns {
+            lo,
+            hi,
+            per_unit,
+            width: i64::from(width),
+        })
+    }
+
+    /// The column of `x`: -1 left of the range, `width` right of it.
+    fn of(&self, x: f64) -> i64 {
+        if x < self.lo {
+            -1
+        } else if x > self.hi {
+            self.width
+        } else {
+            (((x - self.lo) * self.per_unit) as i64).min(self.width - 1)
+        }
+    }
+}
+
+/// The reduction so far: finished output and the open run of the current column.
+#[derive(Debug, Clone)]
+struct State {
+    columns: Columns,
+    out: Vec<(f64, f64)>,
+    run: Option<Run>,
+}
+
+impl State {
+    fn new(columns: Columns) -> State {
+        State {
+            columns,
+            out: Vec::new(),
+            run: None,
+        }
+    }
+
+    fn push(&mut self, i: usize, p: (f64, f64)) {
+        if !(p.0.is_finite() && p.1.is_finite()) {
+            if let Some(r) = self.run.take() {
+                r.emit(&mut self.out);
+            }
+            if self.out.last().is_some_and(|q| !q.0.is_nan()) {
+                self.out.push((f64::NAN, f64::NAN));
+            }
+            return;
+        }
+        let c = self.columns.of(p.0);
+        match self.run.as_mut() {
+            Some(r) if r.column == c => r.add(i, p),
+            _ => {
+                if let Some(r) = self.run.replace(Run::start(c, i, p)) {
+                    r.emit(&mut self.out);
                 }
             }
         }
     }
-    if let Some(r) = run {
-        r.emit(&point, &mut out);
+
+    /// The output with the open run emitted, leaving the state as it is.
+    fn snapshot(&self) -> Vec<(f64, f64)> {
+        let mut out = Vec::with_capacity(self.out.len() + 4);
+        out.extend_from_slice(&self.out);
+        if let Some(r) = &self.run {
+            r.emit(&mut out);
+        }
+        trim_break(out)
     }
+
+    fn finish(mut self) -> Vec<(f64, f64)> {
+        if let Some(r) = self.run.take() {
+            r.emit(&mut self.out);
+        }
+        trim_break(self.out)
+    }
+}
+
+fn trim_break(mut out: Vec<(f64, f64)>) -> Vec<(f64, f64)> {
     if out.last().is_some_and(|p| p.0.is_nan()) {
         out.pop();
     }
     out
 }
 
-/// The pixel column of `x` on a plot spanning `lo..=hi` over `width` columns: -1 left of it,
-/// `width` right of it.
-fn column_of(x: f64, (lo, hi): (f64, f64), width: u32) -> i64 {
-    if x < lo {
-        -1
-    } else if x > hi {
-        i64::from(width)
-    } else {
-        (((x - lo) / (hi - lo) * f64::from(width)) as i64).min(i64::from(width) - 1)
-    }
-}
-
-/// Indices of the kept points of one run of consecutive points in one column.
+/// The kept points (with their indices, for order) of one run of points in one column.
+#[derive(Debug, Clone, Copy)]
 struct Run {
     column: i64,
-    first: usize,
-    last: usize,
-    min: (usize, f64),
-    max: (usize, f64),
+    first: (usize, (f64, f64)),
+    last: (usize, (f64, f64)),
+    min: (usize, (f64, f64)),
+    max: (usize, (f64, f64)),
 }
 
 impl Run {
-    fn start(column: i64, i: usize, y: f64) -> Run {
+    fn start(column: i64, i: usize, p: (f64, f64)) -> Run {
         Run {
             column,
-            first: i,
-            last: i,
-            min: (i, y),
-            max: (i, y),
+            first: (i, p),
+            last: (i, p),
+            min: (i, p),
+            max: (i, p),
         }
     }
 
-    fn add(&mut self, i: usize, y: f64) {
-        self.last = i;
-        if y < self.min.1 {
-            self.min = (i, y);
+    fn add(&mut self, i: usize, p: (f64, f64)) {
+        self.last = (i, p);
+        if p.1 < self.min.1 .1 {
+            self.min = (i, p);
         }
-        if y > self.max.1 {
-            self.max = (i, y);
+        if p.1 > self.max.1 .1 {
+            self.max = (i, p);
         }
     }
 
-    fn emit<F: Fn(usize) -> (f64, f64)>(&self, point: &F, out: &mut Vec<(f64, f64)>) {
-        let mut idx = [self.first, self.min.0, self.max.0, self.last];
-        idx.sort_unstable();
+    fn emit(&self, out: &mut Vec<(f64, f64)>) {
+        let mut kept = [self.first, self.min, self.max, self.last];
+        kept.sort_unstable_by_key(|k| k.0);
         let mut prev = None;
-        for i in idx {
+        for (i, p) in kept {
             if prev != Some(i) {
-                out.push(point(i));
+                out.push(p);
                 prev = Some(i);
             }
         }
@@ -141,8 +254,7 @@ mod tests {
             if x < range.0 || x > range.1 {
                 continue;
             }
-            let c =
-                (((x - range.0) / (range.1 - range.0) * f64::from(w)) as usize).min(w as usize - 1);
+            let c = Columns::new(range, w).map_or(0, |c| c.of(x)) as usize;
             let e: &mut Option<(f64, f64)> = &mut cols[c];
             *e = Some(e.map_or((y, y), |(lo, hi)| (lo.min(y), hi.max(y))));
         }
@@ -200,6 +312,31 @@ mod tests {
         let out = check_envelope(&pts, (-2.0, 2.0), 300);
         assert_eq!(out.iter().filter(|p| p.0.is_nan()).count(), 2);
         assert!(out.len() < pts.len());
+    }
+
+    #[test]
+    fn incremental_reduction_equals_the_one_shot_and_restarts_when_needed() {
+        let mut seed = 3;
+        let x: Vec<f64> = (0..50_000).map(|i| i as f64 * 0.002).collect();
+        let y: Vec<f64> = x.iter().map(|t| t.sin() + 0.1 * lcg(&mut seed)).collect();
+        let (range, w) = ((0.0, 120.0), 640);
+        let mut r = ColumnReducer::new();
+        for n in [0, 1, 7, 333, 10_000, 10_001, 49_999, 50_000] {
+            assert_eq!(
+                r.update(&x[..n], &y[..n], range, w),
+                reduce_xy(&x[..n], &y[..n], range, w)
+            );
+        }
+        // a trace that halved itself: every other row, fewer rows than were read
+        let (hx, hy): (Vec<f64>, Vec<f64>) =
+            x.iter().zip(&y).step_by(2).map(|(a, b)| (*a, *b)).unzip();
+        assert_eq!(r.update(&hx, &hy, range, w), reduce_xy(&hx, &hy, range, w));
+        // new range
+        assert_eq!(
+            r.update(&hx, &hy, (0.0, 60.0), w),
+            reduce_xy(&hx, &hy, (0.0, 60.0), w)
+        );
+        assert_eq!(r.update(&hx, &hy, (0.0, 0.0), w).len(), hx.len());
     }
 
     #[test]
