@@ -7,7 +7,14 @@
 pub mod web;
 
 pub mod analysis;
+pub mod charts;
+/// The `springs` command-line tool (native only: it writes files and streams to stdout).
+#[cfg(not(target_arch = "wasm32"))]
+pub mod cli;
 pub mod error;
+/// The thesis's figures recomputed and written as CSV and SVG (native only: it writes files).
+#[cfg(not(target_arch = "wasm32"))]
+pub mod figures;
 pub mod history;
 pub mod models;
 pub mod params;
