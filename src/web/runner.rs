@@ -1,0 +1,267 @@
+//! The runner: a widget's simulations with their recorded traces, a playback cursor, and the
+//! fixed-step clock that advances them. No browser here; the widget only calls in and draws.
+//!
+//! Open-ended runs are stepped live as the clock asks. Fixed-length runs (presets, `steps` > 0)
+//! are computed in one go, and playing then moves the cursor through the recording. In both,
+//! the cursor can be moved back (step back, scrub); playing from there replays the recording up
+//! to its head and then, for an open run, carries on stepping.
+
+use crate::error::SpringsError;
+use crate::simulation::Simulation;
+use crate::trace::{Column, Trace};
+
+use super::clock::{steps_per_frame, Clock};
+use super::settings::RunSpec;
+
+/// Rows each trace keeps before halving itself (bounded memory however long the run).
+pub const TRACE_ROWS: usize = 1 << 15;
+
+/// Most physics steps one frame may take, over all runs together.
+pub const STEP_BUDGET_PER_FRAME: u64 = 40_000;
+
+/// One simulation, its recording and how it ended, if it did.
+pub struct Run {
+    /// What it runs and how it is labelled.
+    pub spec: RunSpec,
+    /// The simulation, at the head of the recording.
+    pub sim: Simulation,
+    /// Recorded samples, first row = release.
+    pub trace: Trace,
+    /// Why the run stopped early (the integrator refused to go on), if it did.
+    pub halted: Option<String>,
+}
+
+impl Run {
+    fn new(spec: RunSpec) -> Result<Run, SpringsError> {
+        let sim = Simulation::new(&spec.params)?;
+        let mut trace = Trace::new(TRACE_ROWS);
+        trace.push(&sim.sample());
+        Ok(Run {
+            spec,
+            sim,
+            trace,
+            halted: None,
+        })
+    }
+
+    /// Takes up to `steps` steps, recording each; stops at the first error and keeps it.
+    fn advance(&mut self, steps: u64) {
+        for _ in 0..steps {
+            if self.halted.is_some() {
+                return;
+            }
+            match self.sim.step() {
+                Ok(()) => self.trace.push(&self.sim.sample()),
+                Err(e) => self.halted = Some(e.to_string()),
+            }
+        }
+    }
+
+    /// Index of the last recorded row at or before `tau` (0 if none).
+    pub fn row_at(&self, tau: f64) -> usize {
+        let taus = self.trace.column(Column::Tau);
+        taus.partition_point(|&t| t <= tau).saturating_sub(1)
+    }
+}
+
+/// The simulations of one widget and where the reader is in them.
+pub struct Runner {
+    runs: Vec<Run>,
+    /// Run length in steps (0 = open-ended).
+    length: u64,
+    /// Cursor time; `None` = live, at the head of the recording.
+    view: Option<f64>,
+    playing: bool,
+    clock: Clock,
+}
+
+impl Runner {
+    /// Starts the runs from release; a fixed-length run is computed to its end at once.
+    pub fn new(specs: Vec<RunSpec>, length: u64) -> Result<Runner, SpringsError> {
+        let runs = specs.into_iter().map(Run::new).collect::<Result<Vec<_>, _>>()?;
+        let mut runner = Runner {
+            runs,
+            length,
+            view: None,
+            playing: false,
+            clock: Clock::new(),
+        };
+        if length > 0 {
+            for run in &mut runner.runs {
+                run.advance(length);
+            }
+            runner.view = Some(0.0);
+        }
+        Ok(runner)
+    }
+
+    /// The runs, main run first.
+    pub fn runs(&self) -> &[Run] {
+        &self.runs
+    }
+
+    /// Whether playback is on.
+    pub fn playing(&self) -> bool {
+        self.playing
+    }
+
+    /// Turns playback on or off; either way the clock resyncs, so no catch-up burst follows.
+    pub fn set_playing(&mut self, playing: bool) {
+        self.playing = playing;
+        self.clock.resync();
+    }
+
+    /// The time at the head of the recording (the main run's).
+    pub fn head_tau(&self) -> f64 {
+        self.runs.first().map_or(0.0, |r| r.sim.tau())
+    }
+
+    /// The time the reader is looking at.
+    pub fn view_tau(&self) -> f64 {
+        self.view.unwrap_or_else(|| self.head_tau())
+    }
+
+    /// True when the cursor is at the head and the run can still grow.
+    fn live(&self) -> bool {
+        self.view.is_none() && self.length == 0
+    }
+
+    fn dt(&self) -> f64 {
+        self.runs.first().map_or(0.01, |r| r.spec.params.dt)
+    }
+
+    /// One animation frame at wall time `now_ms`: advances by the clock if playing.
+    /// Returns whether anything moved.
+    pub fn frame(&mut self, now_ms: f64, speed: f64) -> bool {
+        if !self.playing {
+            return false;
+        }
+        let cap = STEP_BUDGET_PER_FRAME / self.runs.len().max(1) as u64;
+        let steps = self.clock.steps_due(now_ms, speed, self.dt(), cap);
+        steps > 0 && self.forward(steps)
+    }
+
+    /// Moves `steps` steps forward: through the recording, then (open runs) live.
+    fn forward(&mut self, steps: u64) -> bool {
+        if self.live() {
+            for run in &mut self.runs {
+                run.advance(steps);
+            }
+            return true;
+        }
+        let head = self.head_tau();
+        let next = self.view_tau() + steps as f64 * self.dt();
+        if next < head {
+            self.view = Some(next);
+        } else if self.length == 0 {
+            self.view = None;
+        } else {
+            self.view = Some(head);
+            self.playing = false; // the end of a fixed-length run
+        }
+        true
+    }
+
+    /// One step forward: one physics step live, else one recorded row.
+    pub fn step(&mut self) {
+        if self.live() {
+            self.forward(1);
+            return;
+        }
+        let Some(main) = self.runs.first() else { return };
+        let taus = main.trace.column(Column::Tau);
+        let row = main.row_at(self.view_tau());
+        match taus.get(row + 1) {
+            Some(&t) => self.view = Some(t),
+            None if self.length == 0 => self.view = None,
+            None => {}
+        }
+    }
+
+    /// One step backward through the recording (stops at the release).
+    pub fn step_back(&mut self) {
+        let Some(main) = self.runs.first() else { return };
+        let taus = main.trace.column(Column::Tau);
+        let row = main.row_at(self.view_tau());
+        self.view = Some(taus.get(row.saturating_sub(1)).copied().unwrap_or(0.0));
+        self.playing = false;
+    }
+
+    /// Moves forward by what one 60 Hz frame covers at `speed`.
+    pub fn one_frame(&mut self, speed: f64) {
+        self.forward(steps_per_frame(speed, self.dt()));
+    }
+
+    /// Moves the cursor to `fraction` (0 = release, 1 = head) of the recording.
+    pub fn scrub(&mut self, fraction: f64) {
+        let f = if fraction.is_finite() { fraction.clamp(0.0, 1.0) } else { 1.0 };
+        self.view = if f >= 1.0 && self.length == 0 {
+            None
+        } else {
+            Some(f * self.head_tau())
+        };
+    }
+
+    /// Where the cursor is, as a fraction of the recording.
+    pub fn position(&self) -> f64 {
+        let head = self.head_tau();
+        if head > 0.0 {
+            (self.view_tau() / head).clamp(0.0, 1.0)
+        } else {
+            1.0
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::web::chapter::Chapter;
+    use crate::web::settings::Settings;
+
+    fn runner(chapter: Chapter, length: u64) -> Runner {
+        Runner::new(Settings::new(chapter).runs(), length).expect("valid defaults")
+    }
+
+    #[test]
+    fn live_run_advances_with_the_clock_only_when_playing() {
+        let mut r = runner(Chapter::Intro, 0);
+        assert!(!r.frame(0.0, 1.0));
+        r.set_playing(true);
+        r.frame(1000.0, 1.0);
+        r.frame(1100.0, 1.0); // 0.1 tau at dt = 0.01: 10 steps
+        assert!((r.head_tau() - 0.1).abs() < 1e-9, "{}", r.head_tau());
+        r.set_playing(false);
+        assert!(!r.frame(1200.0, 1.0));
+        assert!((r.view_tau() - 0.1).abs() < 1e-9);
+    }
+
+    #[test]
+    fn step_back_and_scrub_move_through_the_recording_then_back_to_live() {
+        let mut r = runner(Chapter::Intro, 0);
+        for _ in 0..10 {
+            r.step();
+        }
+        r.step_back();
+        assert!((r.view_tau() - 0.09).abs() < 1e-9);
+        r.scrub(0.5);
+        assert!((r.view_tau() - 0.05).abs() < 1e-9);
+        r.step();
+        assert!((r.view_tau() - 0.06).abs() < 1e-9);
+        r.scrub(1.0);
+        r.step(); // live again: a new physics step
+        assert!((r.head_tau() - 0.11).abs() < 1e-9);
+    }
+
+    #[test]
+    fn fixed_length_runs_are_computed_at_once_and_play_to_their_end() {
+        let mut r = runner(Chapter::Relativistic, 500);
+        assert!((r.head_tau() - 5.0).abs() < 1e-9, "{}", r.head_tau());
+        assert_eq!(r.view_tau(), 0.0);
+        r.set_playing(true);
+        r.frame(0.0, 100.0);
+        r.frame(100.0, 100.0); // 10 tau owed, more than the run holds
+        assert!((r.view_tau() - 5.0).abs() < 1e-9);
+        assert!(!r.playing(), "playback stops at the end of a fixed-length run");
+    }
+}

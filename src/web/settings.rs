@@ -1,0 +1,314 @@
+//! A widget's settings: the physics `Params` plus playback speed, run length and preset, set one
+//! named value at a time from the strings the page's controls and URL carry.
+//!
+//! A value is parsed and the whole result validated before anything changes, so a bad input
+//! ("abc", dt = 0, NaN from a URL) returns an error and the last good settings stay in force.
+
+use crate::error::SpringsError;
+use crate::params::{Method, Model, Params, Stiffness, MAX_STEPS};
+
+use super::chapter::{other_stiffness, Chapter, Preset};
+
+/// Longest run the page computes eagerly (a fixed-length run is computed in one go).
+pub const MAX_RUN_STEPS: u64 = 1_000_000;
+
+/// Everything a widget's controls set.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Settings {
+    /// The chapter whose defaults and runs these are.
+    pub chapter: Chapter,
+    /// Physics parameters of the main run.
+    pub params: Params,
+    /// Playback speed, tau per second of wall time.
+    pub speed: f64,
+    /// Run length in steps; 0 runs open-ended, live.
+    pub steps: u64,
+    /// The thesis figure loaded, if any: its amplitudes replace `params.a`.
+    pub preset: Option<&'static Preset>,
+}
+
+/// One simulation a widget runs: parameters, legend label, and whether it is a comparison.
+#[derive(Debug, Clone, PartialEq)]
+pub struct RunSpec {
+    /// Its parameters.
+    pub params: Params,
+    /// Legend label.
+    pub label: String,
+    /// A comparison run (drawn dashed), not one the reader set directly.
+    pub overlay: bool,
+}
+
+fn invalid(name: &'static str, value: &str, allowed: &str) -> SpringsError {
+    SpringsError::invalid(name, format!("{value:?}"), allowed)
+}
+
+/// Parses a finite number; "abc", "", "NaN" and "inf" are errors naming the control.
+pub fn parse_number(name: &'static str, text: &str) -> Result<f64, SpringsError> {
+    match text.trim().parse::<f64>() {
+        Ok(v) if v.is_finite() => Ok(v),
+        _ => Err(invalid(name, text, "must be a finite number")),
+    }
+}
+
+/// Formats a number for a control or a URL: the shortest text that reads back the same.
+pub fn format_number(v: f64) -> String {
+    format!("{v}")
+}
+
+impl Settings {
+    /// The settings a first visit to `chapter` starts from.
+    pub fn new(chapter: Chapter) -> Settings {
+        Settings {
+            chapter,
+            params: chapter.default_params(),
+            speed: 2.0,
+            steps: 0,
+            preset: None,
+        }
+    }
+
+    /// Sets one named value from text. Names: a, x2, v1, v2, dt, method, stiffness, speed,
+    /// steps, preset. On error nothing changes.
+    pub fn set(&mut self, name: &str, text: &str) -> Result<(), SpringsError> {
+        let mut next = self.clone();
+        let p = &mut next.params;
+        match name {
+            "a" => {
+                p.a = parse_number("a", text)?;
+                next.preset = None;
+            }
+            "x2" if text.trim().is_empty() => p.x2 = None,
+            "x2" => p.x2 = Some(parse_number("x2", text)?),
+            "v1" => p.v1 = parse_number("v1", text)?,
+            "v2" => p.v2 = parse_number("v2", text)?,
+            "dt" => p.dt = parse_number("dt", text)?,
+            "method" => p.method = text.trim().parse::<Method>()?,
+            "stiffness" => p.stiffness = text.trim().parse::<Stiffness>()?,
+            "speed" => next.speed = parse_speed(text)?,
+            "steps" => next.steps = parse_steps(text)?,
+            "preset" => return self.load_preset(text.trim()),
+            _ => return Err(invalid("parameter", name, "must be one of a, x2, v1, v2, dt, method, stiffness, speed, steps, preset")),
+        }
+        for spec in next.runs() {
+            spec.params.validate()?;
+        }
+        *self = next;
+        Ok(())
+    }
+
+    /// Loads a thesis figure: its amplitudes, step, length and scheme. Other values stay.
+    pub fn load_preset(&mut self, id: &str) -> Result<(), SpringsError> {
+        let preset = self.chapter.preset(id)?;
+        self.params.a = preset.amplitudes[0];
+        self.params.dt = preset.dt;
+        self.params.method = preset.method;
+        self.params.x2 = None;
+        self.params.v1 = 0.0;
+        self.params.v2 = 0.0;
+        self.steps = preset.steps;
+        self.preset = Some(preset);
+        Ok(())
+    }
+
+    /// The current text of one named value, as a control shows it.
+    pub fn get(&self, name: &str) -> String {
+        let p = &self.params;
+        match name {
+            "a" => format_number(p.a),
+            "x2" => p.x2.map(format_number).unwrap_or_default(),
+            "v1" => format_number(p.v1),
+            "v2" => format_number(p.v2),
+            "dt" => format_number(p.dt),
+            "method" => p.method.as_str().to_string(),
+            "stiffness" => p.stiffness.as_str().to_string(),
+            "speed" => format_number(self.speed),
+            "steps" => self.steps.to_string(),
+            "preset" => self.preset.map(|p| p.id).unwrap_or_default().to_string(),
+            _ => String::new(),
+        }
+    }
+
+    /// The values that differ from this chapter's defaults, as (name, text) pairs: the state a
+    /// permalink needs. With a preset loaded, its own values are implied and left out.
+    pub fn changed(&self) -> Vec<(&'static str, String)> {
+        let defaults = Settings::new(self.chapter);
+        let base = match self.preset {
+            Some(preset) => {
+                let mut with = defaults.clone();
+                let _ = with.load_preset(preset.id);
+                with
+            }
+            None => defaults,
+        };
+        const NAMES: [&str; 10] = [
+            "preset", "a", "x2", "v1", "v2", "dt", "steps", "method", "stiffness", "speed",
+        ];
+        NAMES
+            .iter()
+            .filter(|name| **name == "preset" || self.get(name) != base.get(name))
+            .filter(|name| !self.get(name).is_empty())
+            .map(|name| (*name, self.get(name)))
+            .collect()
+    }
+
+    /// The simulations this widget runs now.
+    pub fn runs(&self) -> Vec<RunSpec> {
+        let with = |model: Model, a: f64, label: String, overlay: bool| RunSpec {
+            params: Params {
+                model,
+                a,
+                ..self.params.clone()
+            },
+            label,
+            overlay,
+        };
+        let a = self.params.a;
+        if let Some(preset) = self.preset {
+            return self.preset_runs(preset);
+        }
+        match self.chapter {
+            Chapter::Intro => vec![with(Model::Classical, a, "classical".into(), false)],
+            Chapter::Relativistic => vec![
+                with(Model::Relativistic, a, "relativistic".into(), false),
+                with(Model::Classical, a, "classical".into(), true),
+            ],
+            Chapter::Delayed => vec![with(Model::Delayed, a, "delayed".into(), false)],
+            Chapter::Combined => self.stiffness_pair(a),
+            Chapter::Closing => vec![
+                with(Model::Classical, a, "classical".into(), false),
+                with(Model::Relativistic, a, "relativistic".into(), false),
+                with(Model::Delayed, a, "delayed".into(), false),
+                with(Model::Combined, a, "both".into(), false),
+            ],
+        }
+    }
+
+    fn stiffness_pair(&self, a: f64) -> Vec<RunSpec> {
+        let chosen = self.params.stiffness;
+        [chosen, other_stiffness(chosen)]
+            .into_iter()
+            .enumerate()
+            .map(|(i, stiffness)| RunSpec {
+                params: Params {
+                    model: Model::Combined,
+                    a,
+                    stiffness,
+                    ..self.params.clone()
+                },
+                label: format!("{} stiffness", stiffness.as_str()),
+                overlay: i == 1,
+            })
+            .collect()
+    }
+
+    fn preset_runs(&self, preset: &Preset) -> Vec<RunSpec> {
+        if self.chapter == Chapter::Combined {
+            return self.stiffness_pair(preset.amplitudes[0]);
+        }
+        let letters = ["(a)", "(b)", "(c)", "(d)"];
+        preset
+            .amplitudes
+            .iter()
+            .enumerate()
+            .map(|(i, &a)| RunSpec {
+                params: Params {
+                    model: self.chapter.model(),
+                    a,
+                    ..self.params.clone()
+                },
+                label: format!("{} a = {}", letters[i % letters.len()], format_number(a)),
+                overlay: false,
+            })
+            .collect()
+    }
+}
+
+fn parse_speed(text: &str) -> Result<f64, SpringsError> {
+    match parse_number("speed", text) {
+        Ok(v) if (0.01..=1000.0).contains(&v) => Ok(v),
+        _ => Err(invalid("speed", text, "must be a number in [0.01, 1000] (tau per second)")),
+    }
+}
+
+fn parse_steps(text: &str) -> Result<u64, SpringsError> {
+    let limit = MAX_RUN_STEPS.min(MAX_STEPS);
+    match text.trim().parse::<u64>() {
+        Ok(v) if v <= limit => Ok(v),
+        _ => Err(invalid(
+            "steps",
+            text,
+            &format!("must be a whole number in [0, {limit}] (0 = open-ended)"),
+        )),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn bad_values_are_rejected_and_leave_settings_unchanged() {
+        let mut s = Settings::new(Chapter::Delayed);
+        let before = s.clone();
+        for (name, value) in [("a", "abc"), ("dt", "0"), ("a", "NaN"), ("steps", "-3"), ("speed", "0")] {
+            let err = s.set(name, value).expect_err(name);
+            assert!(err.to_string().contains(name), "{err}");
+            assert_eq!(s, before, "{name} = {value} changed the settings");
+        }
+        assert!(s.set("colour", "red").is_err());
+    }
+
+    #[test]
+    fn good_values_are_taken_and_read_back() {
+        let mut s = Settings::new(Chapter::Delayed);
+        s.set("a", "0.02").expect("a");
+        s.set("dt", " 0.004 ").expect("dt");
+        s.set("x2", "-0.03").expect("x2");
+        s.set("steps", "1000").expect("steps");
+        assert_eq!((s.params.a, s.params.dt, s.params.x2), (0.02, 0.004, Some(-0.03)));
+        assert_eq!(s.get("dt"), "0.004");
+        assert_eq!(s.get("steps"), "1000");
+        s.set("x2", "").expect("symmetric release");
+        assert_eq!(s.params.x2, None);
+    }
+
+    #[test]
+    fn changed_lists_only_non_defaults_and_round_trips() {
+        let mut s = Settings::new(Chapter::Delayed);
+        assert!(s.changed().is_empty());
+        s.set("a", "0.03").expect("a");
+        s.set("method", "thesis").expect("method");
+        let pairs = s.changed();
+        assert_eq!(pairs, vec![("a", "0.03".to_string()), ("method", "thesis".to_string())]);
+        let mut back = Settings::new(Chapter::Delayed);
+        for (name, value) in &pairs {
+            back.set(name, value).expect("round trip");
+        }
+        assert_eq!(back, s);
+    }
+
+    #[test]
+    fn preset_sets_the_figure_and_a_new_amplitude_leaves_it() {
+        let mut s = Settings::new(Chapter::Delayed);
+        s.set("preset", "fig2.2").expect("preset");
+        let runs = s.runs();
+        let amplitudes: Vec<f64> = runs.iter().map(|r| r.params.a).collect();
+        assert_eq!(amplitudes, vec![0.001, 0.01, 0.05]);
+        assert!(runs.iter().all(|r| r.params.dt == 0.005));
+        assert_eq!(s.steps, 35_000);
+        assert_eq!(runs[1].label, "(b) a = 0.01");
+        assert_eq!(s.changed(), vec![("preset", "fig2.2".to_string())]);
+        s.set("a", "0.02").expect("a");
+        assert_eq!(s.preset, None);
+        assert_eq!(s.runs().len(), 1);
+    }
+
+    #[test]
+    fn chapter_three_runs_both_stiffnesses() {
+        let s = Settings::new(Chapter::Combined);
+        let runs = s.runs();
+        assert_eq!(runs.len(), 2);
+        assert_ne!(runs[0].params.stiffness, runs[1].params.stiffness);
+        assert!(runs[1].overlay && !runs[0].overlay);
+    }
+}

@@ -1,0 +1,132 @@
+// Bootstrapping: load the wasm module, show one chapter at a time, drive the active widget from
+// requestAnimationFrame, keep the URL in step with the state, and map the keyboard.
+import init, { Widget } from "../pkg/relativistic_springs.js";
+import { CHAPTERS, parseQuery, toQuery, widgetState } from "./state.js";
+import { applyValue, refreshControls, syncPlayButton, wireControls } from "./controls.js";
+
+const widgets = new Map();          // chapter -> { widget, root }; each keeps its state while hidden
+let active = null;                  // chapter shown now
+let resumeOnVisible = false;
+const reducedMotion = window.matchMedia("(prefers-reduced-motion: reduce)").matches;
+
+function reportFailure(error) {
+  const panel = document.getElementById("panic");
+  if (!panel.textContent) panel.textContent = "The simulation stopped: " + String(error && error.message ? error.message : error);
+  panel.hidden = false;
+  console.error(error);
+}
+
+/** Creates the widget of `chapter` on first visit, applying `values` (from the URL) to it. */
+function ensureWidget(chapter, values) {
+  if (widgets.has(chapter)) return widgets.get(chapter);
+  const root = document.querySelector(`[data-widget="${chapter}"]`);
+  root.append(document.getElementById("widget-template").content.cloneNode(true));
+  const widget = new Widget(chapter, root);
+  const entry = { widget, root };
+  widgets.set(chapter, entry);
+  const order = ["preset", ...Object.keys(values).filter((name) => name !== "preset")];
+  for (const name of order) {
+    if (name in values) applyValue(root, widget, name, values[name]);
+  }
+  wireControls(root, widget, () => updateUrl("replace"));
+  if (!reducedMotion) widget.set_playing(true);
+  syncPlayButton(root, widget);
+  return entry;
+}
+
+function updateUrl(mode) {
+  if (!active || !widgets.has(active)) return;
+  const query = toQuery(widgetState(active, widgets.get(active).widget));
+  if (query === window.location.search) return;
+  if (mode === "push") history.pushState(null, "", query);
+  else history.replaceState(null, "", query);
+}
+
+/** Shows one chapter, pauses the others (their state is kept) and points the nav at it. */
+function showChapter(chapter, values, mode) {
+  for (const section of document.querySelectorAll("[data-chapter]")) {
+    section.hidden = section.dataset.chapter !== chapter;
+  }
+  for (const link of document.querySelectorAll("[data-nav]")) {
+    if (link.dataset.nav === chapter) link.setAttribute("aria-current", "page");
+    else link.removeAttribute("aria-current");
+  }
+  if (active && active !== chapter && widgets.has(active)) {
+    const { widget, root } = widgets.get(active);
+    widget.set_playing(false);
+    syncPlayButton(root, widget);
+  }
+  active = chapter;
+  ensureWidget(chapter, values);
+  updateUrl(mode);
+}
+
+function loop(now) {
+  if (active && widgets.has(active)) {
+    const { widget, root } = widgets.get(active);
+    try {
+      widget.frame(now);
+      const scrub = root.querySelector('[data-action="scrub"]');
+      if (widget.playing() && document.activeElement !== scrub) {
+        scrub.value = String(Math.round(widget.scrub_position() * Number(scrub.max)));
+      }
+    } catch (error) {
+      reportFailure(error);
+      return; // a failed frame stops the loop instead of throwing sixty times a second
+    }
+  }
+  requestAnimationFrame(loop);
+}
+
+function isTyping(target) {
+  return target.closest("input, select, textarea, button") !== null;
+}
+
+function onKey(event) {
+  if (!active || event.altKey || event.ctrlKey || event.metaKey) return;
+  if (isTyping(event.target)) return;
+  const { widget, root } = widgets.get(active);
+  if (event.key === " ") widget.set_playing(!widget.playing());
+  else if (event.key === "ArrowRight") widget.step();
+  else if (event.key === "ArrowLeft") widget.step_back();
+  else return;
+  event.preventDefault();
+  refreshControls(root, widget);
+}
+
+function onVisibility() {
+  if (!active || !widgets.has(active)) return;
+  const { widget, root } = widgets.get(active);
+  if (document.hidden) {
+    resumeOnVisible = widget.playing();
+    widget.set_playing(false);
+  } else if (resumeOnVisible) {
+    widget.set_playing(true); // the widget resyncs its clock: no catch-up burst
+    resumeOnVisible = false;
+  }
+  syncPlayButton(root, widget);
+}
+
+async function main() {
+  window.addEventListener("error", (event) => reportFailure(event.error || event.message));
+  await init();
+  const state = parseQuery(window.location.search);
+  showChapter(state.chapter, state.values, "replace");
+  document.querySelector("nav").addEventListener("click", (event) => {
+    const link = event.target.closest("[data-nav]");
+    if (!link) return;
+    event.preventDefault();
+    showChapter(link.dataset.nav, {}, "push");
+    document.getElementById("content").focus({ preventScroll: true });
+  });
+  window.addEventListener("popstate", () => {
+    const next = parseQuery(window.location.search);
+    if (CHAPTERS.includes(next.chapter)) showChapter(next.chapter, widgets.has(next.chapter) ? {} : next.values, "replace");
+  });
+  document.addEventListener("keydown", onKey);
+  document.addEventListener("visibilitychange", onVisibility);
+  requestAnimationFrame(loop);
+  document.body.dataset.ready = "1"; // the end-to-end tests wait for this
+}
+
+main().catch(reportFailure);
