@@ -24,14 +24,14 @@ pub enum Chapter {
 /// A live plot a chapter shows (one canvas pair each).
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum PlotKind {
-    /// Position and velocity against time.
-    PositionVelocity,
+    /// Positions against time.
+    Position,
+    /// Velocities against time, with the light-speed lines.
+    Velocity,
     /// Energy against time.
     Energy,
     /// Phase portrait (x, v) or, with relativistic momentum, (x, p).
     Phase,
-    /// Speed as a fraction of c against time.
-    Speed,
     /// Period against amplitude: exact T1(a), both limits, the current run.
     PeriodAmplitude,
     /// Amplitude envelope with the growth law and its blow-up time.
@@ -64,6 +64,28 @@ pub struct Preset {
     /// What the reader should know (errata included).
     pub note: &'static str,
 }
+
+const FIG_0_2: Preset = Preset {
+    id: "fig0.2",
+    label: "Introduction figure (a = 1, two periods)",
+    amplitudes: &[1.0],
+    dt: 0.01,
+    steps: 1257,
+    method: Method::Accurate,
+    note: "The introduction's figure: released from rest at a = 1, position a cos τ and velocity \
+           −a sin τ over two periods of 2π.",
+};
+
+const CLOSING_ALL: Preset = Preset {
+    id: "all0.5",
+    label: "All four models from a = 0.5 (30 000 steps)",
+    amplitudes: &[0.5],
+    dt: 0.001,
+    steps: 30_000,
+    method: Method::Accurate,
+    note: "Figure 3.2's release (a = 0.5, dt = 0.001, 30 000 steps) for all four models: only \
+           the delayed ones grow, only the relativistic ones slow down.",
+};
 
 const FIG_1_1: Preset = Preset {
     id: "fig1.1",
@@ -174,7 +196,8 @@ impl Chapter {
             Chapter::Relativistic => std::slice::from_ref(&FIG_1_1),
             Chapter::Delayed => std::slice::from_ref(&FIG_2_2),
             Chapter::Combined => std::slice::from_ref(&FIG_3_2),
-            Chapter::Intro | Chapter::Closing => &[],
+            Chapter::Intro => std::slice::from_ref(&FIG_0_2),
+            Chapter::Closing => std::slice::from_ref(&CLOSING_ALL),
         }
     }
 
@@ -200,11 +223,11 @@ impl Chapter {
     pub fn plots(self) -> &'static [PlotKind] {
         use PlotKind::*;
         match self {
-            Chapter::Intro => &[PositionVelocity, Energy, Phase, Speed],
-            Chapter::Relativistic => &[PositionVelocity, Energy, Phase, PeriodAmplitude],
-            Chapter::Delayed => &[PositionVelocity, Energy, Envelope, Spectrum, Delay, Spacetime],
-            Chapter::Combined => &[PositionVelocity, Energy, HalfPeriod, Delay, Spacetime, Phase],
-            Chapter::Closing => &[PositionVelocity, Energy],
+            Chapter::Intro => &[Position, Velocity, Energy, Phase],
+            Chapter::Relativistic => &[Position, Velocity, Energy, Phase, PeriodAmplitude],
+            Chapter::Delayed => &[Position, Velocity, Energy, Envelope, Spectrum, Delay, Spacetime],
+            Chapter::Combined => &[Position, Velocity, Energy, HalfPeriod, Delay, Spacetime, Phase],
+            Chapter::Closing => &[Position, Velocity, Energy],
         }
     }
 }
@@ -253,10 +276,9 @@ mod tests {
         assert_eq!((fig.dt, fig.steps), (0.005, 35_000));
         let fig = Chapter::Combined.preset("fig3.2").expect("figure 3.2");
         assert_eq!((fig.amplitudes[0], fig.dt, fig.steps), (0.5, 0.001, 30_000));
-        assert_eq!(
-            Chapter::Relativistic.preset("fig1.1").map(|p| p.amplitudes),
-            Ok(&[0.3, 1.0, 1.7][..])
-        );
+        let fig = Chapter::Relativistic.preset("fig1.1").expect("figure 1.1");
+        assert_eq!(fig.amplitudes, &[0.3, 1.0, 1.7]);
         assert!(Chapter::Intro.preset("fig1.1").is_err());
+        assert!(Chapter::Intro.preset("fig0.2").is_ok());
     }
 }

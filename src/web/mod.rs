@@ -1,40 +1,36 @@
 //! The browser layer: exported handles the page's JavaScript drives.
+//!
+//! The plain-data parts (chapters, settings, the fixed-step clock, the runner with its
+//! playback cursor) name no browser API and are tested natively; the parts that touch the
+//! DOM and canvases exist only on wasm32.
 
-use wasm_bindgen::prelude::*;
-use wasm_bindgen::JsCast;
-use web_sys::{CanvasRenderingContext2d, HtmlCanvasElement};
+pub mod chapter;
+pub mod clock;
+pub mod readout;
+pub mod runner;
+pub mod settings;
 
-/// Installs the panic hook so a Rust panic is reported in the console instead of freezing silently.
-#[wasm_bindgen(start)]
+#[cfg(target_arch = "wasm32")]
+mod demo;
+#[cfg(target_arch = "wasm32")]
+mod panic;
+#[cfg(target_arch = "wasm32")]
+mod plots;
+#[cfg(target_arch = "wasm32")]
+mod scene;
+#[cfg(target_arch = "wasm32")]
+mod surface;
+#[cfg(target_arch = "wasm32")]
+mod widget;
+
+#[cfg(target_arch = "wasm32")]
+pub use demo::draw_spring_demo;
+#[cfg(target_arch = "wasm32")]
+pub use widget::Widget;
+
+/// Installs the panic hook: a Rust panic is reported in the console and on the page.
+#[cfg(target_arch = "wasm32")]
+#[wasm_bindgen::prelude::wasm_bindgen(start)]
 pub fn start() {
-    console_error_panic_hook::set_once();
-}
-
-/// Draws a wall, a coil spring and a mass on `canvas` (the page's first sign of life).
-#[wasm_bindgen]
-pub fn draw_spring_demo(canvas: &HtmlCanvasElement) -> Result<(), JsValue> {
-    let ctx: CanvasRenderingContext2d = canvas
-        .get_context("2d")?
-        .ok_or("the canvas has no 2d context")?
-        .dyn_into()?;
-    let (w, h) = (f64::from(canvas.width()), f64::from(canvas.height()));
-    ctx.set_fill_style_str("#fdfdfb");
-    ctx.fill_rect(0.0, 0.0, w, h);
-    ctx.set_fill_style_str("#555");
-    ctx.fill_rect(10.0, 0.2 * h, 12.0, 0.6 * h);
-    ctx.set_stroke_style_str("#0072b2");
-    ctx.set_line_width(2.0);
-    ctx.begin_path();
-    let (start, end, turns) = (22.0, 0.7 * w, 12);
-    ctx.move_to(start, h / 2.0);
-    for i in 1..=2 * turns {
-        let x = start + (end - start) * f64::from(i) / f64::from(2 * turns);
-        let y = h / 2.0 + if i % 2 == 0 { -18.0 } else { 18.0 };
-        ctx.line_to(x, y);
-    }
-    ctx.line_to(end, h / 2.0);
-    ctx.stroke();
-    ctx.set_fill_style_str("#d55e00");
-    ctx.fill_rect(end, h / 2.0 - 25.0, 50.0, 50.0);
-    Ok(())
+    panic::install();
 }

@@ -202,6 +202,17 @@ impl Runner {
         };
     }
 
+    /// Advances every run by `steps` at the head at once (benchmarks, tests); an open run's
+    /// cursor goes live.
+    pub fn advance_live(&mut self, steps: u64) {
+        for run in &mut self.runs {
+            run.advance(steps);
+        }
+        if self.length == 0 {
+            self.view = None;
+        }
+    }
+
     /// Where the cursor is, as a fraction of the recording.
     pub fn position(&self) -> f64 {
         let head = self.head_tau();

@@ -106,6 +106,8 @@ impl Settings {
         self.params.v1 = 0.0;
         self.params.v2 = 0.0;
         self.steps = preset.steps;
+        // Play a figure in about 20 s of wall time (never slower than the default).
+        self.speed = (preset.steps as f64 * preset.dt / 20.0).clamp(2.0, 50.0);
         self.preset = Some(preset);
         Ok(())
     }
@@ -163,7 +165,7 @@ impl Settings {
             overlay,
         };
         let a = self.params.a;
-        if let Some(preset) = self.preset {
+        if let Some(preset) = self.preset.filter(|p| p.amplitudes.len() > 1) {
             return self.preset_runs(preset);
         }
         match self.chapter {
@@ -202,9 +204,6 @@ impl Settings {
     }
 
     fn preset_runs(&self, preset: &Preset) -> Vec<RunSpec> {
-        if self.chapter == Chapter::Combined {
-            return self.stiffness_pair(preset.amplitudes[0]);
-        }
         let letters = ["(a)", "(b)", "(c)", "(d)"];
         preset
             .amplitudes

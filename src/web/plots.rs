@@ -1,0 +1,110 @@
+//! Live plots on canvas: each plot is two stacked canvases, the axes layer (title, legend,
+//! mesh, labels: drawn only when the ranges change, since text is what costs) and the series
+//! layer (cleared and redrawn each frame, every series reduced to the plot's pixel columns).
+
+use plotters::prelude::IntoDrawingArea;
+use plotters_canvas::CanvasBackend;
+use wasm_bindgen::{JsCast, JsValue};
+use web_sys::{Element, HtmlCanvasElement};
+
+use crate::charts::{draw_axes, draw_series, reduce_to_columns, Frame, LiveRanges, Theme};
+
+use super::chapter::PlotKind;
+use super::figures::{build, caption, is_slow};
+use super::runner::Run;
+use super::surface::Surface;
+
+/// One live plot: its canvases, the frame its axes were drawn with, and its growing ranges.
+pub struct PlotView {
+    kind: PlotKind,
+    axes: Surface,
+    series: Surface,
+    frame: Option<Frame>,
+    ranges: LiveRanges,
+}
+
+fn canvas(document: &web_sys::Document, class: &str) -> Result<HtmlCanvasElement, JsValue> {
+    let canvas = document.create_element("canvas")?.dyn_into::<HtmlCanvasElement>()?;
+    canvas.set_class_name(class);
+    Ok(canvas)
+}
+
+fn js(e: impl std::fmt::Display) -> JsValue {
+    js_sys::Error::new(&e.to_string()).into()
+}
+
+impl PlotView {
+    /// Adds the plot's `<figure>` (two canvases and a caption) to `container`.
+    pub fn create(container: &Element, kind: PlotKind) -> Result<PlotView, JsValue> {
+        let document = container
+            .owner_document()
+            .ok_or_else(|| JsValue::from_str("the plot container is not in a document"))?;
+        let figure = document.create_element("figure")?;
+        let layers = document.create_element("div")?;
+        layers.set_class_name("layers");
+        let axes = canvas(&document, "axes")?;
+        axes.set_attribute("role", "img")?;
+        axes.set_attribute("aria-label", caption(kind))?;
+        let series = canvas(&document, "series")?;
+        series.set_attribute("aria-hidden", "true")?;
+        layers.append_child(&axes)?;
+        layers.append_child(&series)?;
+        let text = document.create_element("figcaption")?;
+        text.set_text_content(Some(caption(kind)));
+        figure.append_child(&layers)?;
+        figure.append_child(&text)?;
+        container.append_child(&figure)?;
+        Ok(PlotView {
+            kind,
+            axes: Surface::new(axes)?,
+            series: Surface::new(series)?,
+            frame: None,
+            ranges: LiveRanges::new(),
+        })
+    }
+
+    /// Refits both canvases to their CSS size × dpr; true (and axes due) if either changed.
+    pub fn fit(&mut self) -> bool {
+        let changed = self.axes.fit() | self.series.fit();
+        if changed {
+            self.frame = None;
+        }
+        changed
+    }
+
+    /// Forgets the ranges (a new run): the next draw lays the axes out afresh.
+    pub fn reset(&mut self) {
+        self.ranges.reset();
+        self.frame = None;
+    }
+
+    /// Redraws the plot for the runs at cursor `tau`. Slow plots (analysis of the whole
+    /// recording) are only rebuilt when `slow_due`.
+    pub fn draw(&mut self, runs: &[Run], tau: f64, slow_due: bool) -> Result<(), JsValue> {
+        if is_slow(self.kind) && !slow_due && self.frame.is_some() {
+            return Ok(());
+        }
+        let theme = Theme::light().with_scale(self.axes.dpr);
+        let mut fig = build(self.kind, runs, tau);
+        let grew = self.ranges.fit(&mut fig);
+        let frame = match (&self.frame, grew) {
+            (Some(frame), false) => frame.clone(),
+            _ => {
+                let backend = CanvasBackend::with_canvas_object(self.axes.canvas.clone())
+                    .ok_or_else(|| JsValue::from_str("the plot canvas has no 2d context"))?;
+                let frame = draw_axes(&fig, &backend.into_drawing_area(), &theme).map_err(js)?;
+                self.frame = Some(frame.clone());
+                frame
+            }
+        };
+        for s in &mut fig.series {
+            s.points = reduce_to_columns(&s.points, frame.x_range(), frame.plot_width());
+        }
+        let (w, h) = self.series.device_size();
+        self.series.ctx.set_transform(1.0, 0.0, 0.0, 1.0, 0.0, 0.0)?;
+        self.series.ctx.clear_rect(0.0, 0.0, f64::from(w), f64::from(h));
+        let backend = CanvasBackend::with_canvas_object(self.series.canvas.clone())
+            .ok_or_else(|| JsValue::from_str("the plot canvas has no 2d context"))?;
+        draw_series(&fig, &backend.into_drawing_area(), &frame, &theme).map_err(js)
+    }
+}

@@ -1,0 +1,181 @@
+//! The readouts beside the animation: time, energy and its change, measured against exact
+//! period, the fastest speed as a fraction of c, and the warnings (light speed reached, the
+//! retarded time jumping back, a run that had to stop). Computed from the recording up to the
+//! cursor, so they agree with what the animation shows.
+
+use crate::analysis::crossings::{periods, zero_crossings_with_velocity};
+use crate::analysis::exact::{
+    classical_period, coupled_period, relativistic_period, rest_frame_lab_period,
+    two_mass_relativistic_period, two_mass_rest_frame_lab_period,
+};
+use crate::params::{Model, Params, Stiffness};
+use crate::simulation::Event;
+use crate::trace::Column;
+
+use super::runner::Run;
+
+/// The texts of one widget's readouts.
+#[derive(Debug, Clone, PartialEq, Default)]
+pub struct Readouts {
+    /// Time at the cursor.
+    pub tau: String,
+    /// Steps taken up to the cursor.
+    pub steps: String,
+    /// Energy of the main run at the cursor.
+    pub energy: String,
+    /// Energy change since release (absolute and relative).
+    pub denergy: String,
+    /// Last full period measured from zero crossings of x1.
+    pub period: String,
+    /// The exact (or reference) period for this model and amplitude.
+    pub exact: String,
+    /// Fastest speed so far over all runs, as a fraction of c.
+    pub vmax: String,
+    /// Warnings, one sentence each; empty when all is well.
+    pub warning: String,
+}
+
+/// The model's reference period and what it is, for amplitude `amp` (the current one for
+/// models whose amplitude grows).
+pub fn reference_period(params: &Params, amp: f64) -> (f64, &'static str) {
+    let rest = params.stiffness == Stiffness::RestFrame;
+    match params.model {
+        Model::Classical => (classical_period(), "2π"),
+        Model::Relativistic if rest => (rest_frame_lab_period(amp), "exact, rest-frame"),
+        Model::Relativistic => (relativistic_period(amp), "exact T₁(a)"),
+        Model::Delayed => (coupled_period(), "undelayed 2π/√2"),
+        Model::Combined if rest => (two_mass_rest_frame_lab_period(amp), "no delay, at current A"),
+        Model::Combined => (two_mass_relativistic_period(amp), "T₂(A), current A"),
+    }
+}
+
+fn fmt_sig(v: f64) -> String {
+    if !v.is_finite() {
+        "–".to_string()
+    } else if v != 0.0 && (v.abs() < 1e-3 || v.abs() >= 1e5) {
+        format!("{v:.3e}")
+    } else {
+        format!("{v:.5}")
+    }
+}
+
+/// Readouts at the cursor `tau`; the first run is the main one.
+pub fn readouts(runs: &[Run], tau: f64) -> Readouts {
+    let Some(main) = runs.first() else {
+        return Readouts::default();
+    };
+    let t = &main.trace;
+    let row = main.row_at(tau);
+    let end = row + 1;
+    let energy = t.column(Column::Energy);
+    let (e0, e) = (energy[0], energy[row]);
+    let denergy = if e0 != 0.0 {
+        format!("{} ({:+.2e} relative)", fmt_sig(e - e0), (e - e0) / e0.abs())
+    } else {
+        fmt_sig(e - e0)
+    };
+    let (taus, x1, v1) = (
+        &t.column(Column::Tau)[..end],
+        &t.column(Column::X1)[..end],
+        &t.column(Column::V1)[..end],
+    );
+    let crossings = zero_crossings_with_velocity(taus, x1, v1);
+    let period = periods(&crossings).last().map_or("–".to_string(), |p| fmt_sig(p.1));
+    let amp = current_amplitude(x1, main.spec.params.a);
+    let (exact, what) = reference_period(&main.spec.params, amp);
+    let vmax = runs.iter().map(|r| max_speed(r, tau)).fold(0.0, f64::max);
+    Readouts {
+        tau: format!("{tau:.3}"),
+        steps: ((tau / main.spec.params.dt).round() as u64).to_string(),
+        energy: fmt_sig(e),
+        denergy,
+        period,
+        exact: format!("{} ({what})", fmt_sig(exact)),
+        vmax: format!("{vmax:.4}"),
+        warning: warnings(runs, tau),
+    }
+}
+
+/// The largest |x1| over the last recorded stretch (about one period), or `a` at the start.
+fn current_amplitude(x1: &[f64], a: f64) -> f64 {
+    let tail = &x1[x1.len().saturating_sub(64)..];
+    let m = tail.iter().fold(0.0_f64, |m, x| m.max(x.abs()));
+    if m > 0.0 && m.is_finite() && x1.len() > 64 {
+        m
+    } else {
+        a.abs()
+    }
+}
+
+/// Fastest |v| of either mass up to `tau`.
+fn max_speed(run: &Run, tau: f64) -> f64 {
+    let end = run.row_at(tau) + 1;
+    let t = &run.trace;
+    let fold = |c: Column| t.column(c)[..end].iter().fold(0.0_f64, |m, v| m.max(v.abs()));
+    let m = fold(Column::V1);
+    if run.spec.params.is_two_mass() {
+        m.max(fold(Column::V2))
+    } else {
+        m
+    }
+}
+
+/// One sentence per notable event up to `tau`, the earliest of each kind per run.
+fn warnings(runs: &[Run], tau: f64) -> String {
+    let mut out = Vec::new();
+    let named = runs.len() > 1;
+    for run in runs {
+        let who = if named { format!(" ({})", run.spec.label) } else { String::new() };
+        let light = run.sim.events().iter().find_map(|e| match e {
+            Event::LightSpeed { tau: t, mass, .. } if *t <= tau => Some((*t, *mass)),
+            _ => None,
+        });
+        if let Some((t, mass)) = light {
+            out.push(format!("⚠ Mass {mass} reached light speed at τ = {t:.2}{who}."));
+        }
+        let jump = run.sim.events().iter().find_map(|e| match e {
+            Event::LookbackJump { tau: t, .. } if *t <= tau => Some(*t),
+            _ => None,
+        });
+        if let Some(t) = jump {
+            out.push(format!(
+                "⚠ From τ = {t:.2} the retarded time jumps far back{who}: past light speed the \
+                 delayed model has several retarded times and is unphysical."
+            ));
+        }
+        if let Some(why) = &run.halted {
+            out.push(format!("⚠ The run stopped{who}: {why}"));
+        }
+    }
+    out.join(" ")
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::web::chapter::Chapter;
+    use crate::web::runner::Runner;
+    use crate::web::settings::Settings;
+
+    #[test]
+    fn classical_release_above_one_warns_of_light_speed() {
+        let mut s = Settings::new(Chapter::Intro);
+        s.set("a", "1.5").expect("a");
+        let r = Runner::new(s.runs(), 1000).expect("runner");
+        let out = readouts(r.runs(), r.head_tau());
+        assert!(out.warning.contains("light speed"), "{}", out.warning);
+        let vmax: f64 = out.vmax.parse().expect("a number");
+        assert!((vmax - 1.5).abs() < 1e-3, "classical top speed is a: {vmax}");
+        assert!(out.exact.starts_with("6.28319"), "{}", out.exact);
+    }
+
+    #[test]
+    fn measured_period_matches_the_exact_one_in_chapter_one() {
+        let r = Runner::new(Settings::new(Chapter::Relativistic).runs(), 3000).expect("runner");
+        let out = readouts(r.runs(), r.head_tau());
+        let measured: f64 = out.period.parse().expect("a measured period");
+        // T1(1) = 7.38068454944 (physics.md); leapfrog at dt = 0.01 is well within 1e-3.
+        assert!((measured - 7.380_684_549_44).abs() < 1e-3, "{measured}");
+        assert!(out.denergy.contains("relative"));
+    }
+}

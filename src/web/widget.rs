@@ -1,0 +1,271 @@
+//! `Widget`: the one exported handle per chapter. It owns the settings, the runner (simulations,
+//! traces, cursor, clock) and the canvases, and the page's JavaScript calls its coarse methods:
+//! `frame(now)` from requestAnimationFrame, the transport buttons, and `set_param` with the
+//! strings the controls hold. Errors reach JavaScript as exceptions with a readable message.
+
+use wasm_bindgen::prelude::*;
+use wasm_bindgen::JsCast;
+use web_sys::{Element, HtmlCanvasElement, HtmlElement};
+
+use crate::error::SpringsError;
+
+use super::chapter::Chapter;
+use super::plots::PlotView;
+use super::readout::{readouts, Readouts};
+use super::runner::Runner;
+use super::scene::{draw_scene, LANE_PX};
+use super::settings::Settings;
+use super::surface::Surface;
+
+/// Readouts and slow plots (spectrum, envelope) refresh at most this often while playing (ms).
+const SLOW_REFRESH_MS: f64 = 150.0;
+
+fn js_error(e: SpringsError) -> JsValue {
+    js_sys::Error::new(&e.to_string()).into()
+}
+
+/// One chapter's live model: simulations, animation canvas, plots and readouts.
+#[wasm_bindgen]
+pub struct Widget {
+    settings: Settings,
+    runner: Runner,
+    root: HtmlElement,
+    scene: Surface,
+    plots: Vec<PlotView>,
+    /// Something changed that the canvases do not show yet.
+    dirty: bool,
+    last_slow_ms: f64,
+    shown: Readouts,
+}
+
+fn find(root: &HtmlElement, selector: &str) -> Result<Element, JsValue> {
+    root.query_selector(selector)?
+        .ok_or_else(|| JsValue::from_str(&format!("the widget has no {selector} element")))
+}
+
+#[wasm_bindgen]
+impl Widget {
+    /// Builds the widget of `chapter` ("intro", "1", "2", "3", "closing") inside `root`, which
+    /// holds a copy of the page's widget template (a `canvas.scene` and a `.plots` container).
+    #[wasm_bindgen(constructor)]
+    pub fn new(chapter: &str, root: HtmlElement) -> Result<Widget, JsValue> {
+        let chapter: Chapter = chapter.parse().map_err(js_error)?;
+        let settings = Settings::new(chapter);
+        let runner = Runner::new(settings.runs(), settings.steps).map_err(js_error)?;
+        let scene = Surface::new(find(&root, "canvas.scene")?.dyn_into::<HtmlCanvasElement>()?)?;
+        let container = find(&root, ".plots")?;
+        let plots = chapter
+            .plots()
+            .iter()
+            .map(|&kind| PlotView::create(&container, kind))
+            .collect::<Result<Vec<_>, _>>()?;
+        let mut widget = Widget {
+            settings,
+            runner,
+            root,
+            scene,
+            plots,
+            dirty: true,
+            last_slow_ms: f64::NEG_INFINITY,
+            shown: Readouts::default(),
+        };
+        widget.size_scene()?;
+        Ok(widget)
+    }
+
+    /// One animation frame at `now_ms` (requestAnimationFrame's timestamp): advances the model
+    /// to the clock if playing, then redraws what changed.
+    pub fn frame(&mut self, now_ms: f64) -> Result<(), JsValue> {
+        let moved = self.runner.frame(now_ms, self.settings.speed);
+        let resized = self.scene.fit() | self.plots.iter_mut().fold(false, |r, p| p.fit() | r);
+        if !(moved || resized || self.dirty) {
+            return Ok(());
+        }
+        let slow_due = self.dirty || now_ms - self.last_slow_ms >= SLOW_REFRESH_MS || !self.runner.playing();
+        let tau = self.runner.view_tau();
+        draw_scene(&self.scene, self.runner.runs(), tau)?;
+        for plot in &mut self.plots {
+            plot.draw(self.runner.runs(), tau, slow_due)?;
+        }
+        if slow_due {
+            self.last_slow_ms = now_ms;
+            self.show_readouts()?;
+        }
+        self.dirty = false;
+        Ok(())
+    }
+
+    /// Whether the model is playing.
+    pub fn playing(&self) -> bool {
+        self.runner.playing()
+    }
+
+    /// Plays or pauses (the clock resyncs either way: no catch-up after a pause).
+    pub fn set_playing(&mut self, playing: bool) {
+        if playing && self.runner.position() >= 1.0 && self.settings.steps > 0 {
+            self.runner.scrub(0.0); // a finished fixed-length run plays again from the start
+        }
+        self.runner.set_playing(playing);
+        self.dirty = true;
+    }
+
+    /// One physics step (or one recorded row when looking back).
+    pub fn step(&mut self) {
+        self.runner.set_playing(false);
+        self.runner.step();
+        self.dirty = true;
+    }
+
+    /// One recorded row back.
+    pub fn step_back(&mut self) {
+        self.runner.step_back();
+        self.dirty = true;
+    }
+
+    /// Advances by one 60 Hz frame's worth of simulated time.
+    pub fn one_frame(&mut self) {
+        self.runner.set_playing(false);
+        self.runner.one_frame(self.settings.speed);
+        self.dirty = true;
+    }
+
+    /// Restarts every run from its release, keeping the settings.
+    pub fn reset(&mut self) -> Result<(), JsValue> {
+        self.restart(self.settings.clone()).map_err(js_error)
+    }
+
+    /// Moves the cursor to `fraction` (0..1) of the recorded run.
+    pub fn scrub(&mut self, fraction: f64) {
+        self.runner.set_playing(false);
+        self.runner.scrub(fraction);
+        self.dirty = true;
+    }
+
+    /// The cursor's position in the recorded run (0..1).
+    pub fn scrub_position(&self) -> f64 {
+        self.runner.position()
+    }
+
+    /// Sets one named value from text (see `Settings::set`). On a bad value this throws an
+    /// Error with a readable message and the last good run keeps going.
+    pub fn set_param(&mut self, name: &str, value: &str) -> Result<(), JsValue> {
+        let mut next = self.settings.clone();
+        next.set(name, value).map_err(js_error)?;
+        if name == "speed" {
+            self.settings = next;
+            return Ok(());
+        }
+        self.restart(next).map_err(js_error)
+    }
+
+    /// Loads one of this chapter's thesis figures (`fig1.1`, `fig2.2`, `fig3.2`).
+    pub fn load_preset(&mut self, id: &str) -> Result<(), JsValue> {
+        self.set_param("preset", id)
+    }
+
+    /// The current text of one named value.
+    pub fn param(&self, name: &str) -> String {
+        self.settings.get(name)
+    }
+
+    /// The loaded preset's id, or "".
+    pub fn preset(&self) -> String {
+        self.settings.get("preset")
+    }
+
+    /// What the reader should know about the loaded preset (errata included), or "".
+    pub fn note(&self) -> String {
+        self.settings.preset.map_or(String::new(), |p| p.note.to_string())
+    }
+
+    /// The names of the parameter controls this chapter shows, space separated.
+    pub fn fields(&self) -> String {
+        self.settings.chapter.fields().join(" ")
+    }
+
+    /// This chapter's presets as an array of [id, label] pairs.
+    pub fn presets(&self) -> js_sys::Array {
+        let out = js_sys::Array::new();
+        for p in self.settings.chapter.presets() {
+            out.push(&js_sys::Array::of2(&p.id.into(), &p.label.into()));
+        }
+        out
+    }
+
+    /// The values that differ from the chapter's defaults, as an array of [name, value]
+    /// pairs: what a permalink to this state must carry.
+    pub fn state_pairs(&self) -> js_sys::Array {
+        let out = js_sys::Array::new();
+        for (name, value) in self.settings.changed() {
+            out.push(&js_sys::Array::of2(&name.into(), &value.into()));
+        }
+        out
+    }
+
+    /// Time at the cursor.
+    pub fn tau(&self) -> f64 {
+        self.runner.view_tau()
+    }
+
+    /// Number of simulations this widget runs.
+    pub fn run_count(&self) -> usize {
+        self.runner.runs().len()
+    }
+
+    /// Steps recorded by the main run (the head of the recording).
+    pub fn head_steps(&self) -> f64 {
+        self.runner.runs().first().map_or(0.0, |r| r.sim.steps() as f64)
+    }
+
+    /// For benchmarks and tests: advances every open-ended run by `steps` steps at once.
+    pub fn advance(&mut self, steps: u32) {
+        self.runner.advance_live(u64::from(steps));
+        self.dirty = true;
+    }
+}
+
+impl Widget {
+    /// Replaces the runs with fresh ones for `settings`; on error nothing changes.
+    fn restart(&mut self, settings: Settings) -> Result<(), SpringsError> {
+        let mut runner = Runner::new(settings.runs(), settings.steps)?;
+        runner.set_playing(self.runner.playing());
+        self.runner = runner;
+        self.settings = settings;
+        for plot in &mut self.plots {
+            plot.reset();
+        }
+        let _ = self.size_scene();
+        self.dirty = true;
+        Ok(())
+    }
+
+    /// Gives the scene canvas one lane per run.
+    fn size_scene(&self) -> Result<(), JsValue> {
+        let height = LANE_PX * self.runner.runs().len() as f64 + 6.0;
+        self.scene
+            .canvas
+            .style()
+            .set_property("height", &format!("{height}px"))
+    }
+
+    fn show_readouts(&mut self) -> Result<(), JsValue> {
+        let next = readouts(self.runner.runs(), self.runner.view_tau());
+        let fields: [(&str, &String, &String); 8] = [
+            ("tau", &next.tau, &self.shown.tau),
+            ("steps", &next.steps, &self.shown.steps),
+            ("energy", &next.energy, &self.shown.energy),
+            ("denergy", &next.denergy, &self.shown.denergy),
+            ("period", &next.period, &self.shown.period),
+            ("exact", &next.exact, &self.shown.exact),
+            ("vmax", &next.vmax, &self.shown.vmax),
+            ("warning", &next.warning, &self.shown.warning),
+        ];
+        for (name, text, old) in fields {
+            if text != old {
+                find(&self.root, &format!("[data-readout=\"{name}\"]"))?.set_text_content(Some(text));
+            }
+        }
+        self.shown = next;
+        Ok(())
+    }
+}

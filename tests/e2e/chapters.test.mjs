@@ -1,0 +1,190 @@
+// End-to-end tests of every chapter of the page (issue 4, point 8): for each chapter no console
+// error, every visible canvas drawn, play advances tau and pause holds it, a preset sets its
+// parameters, a bad input shows its message while the last good run keeps going; plus the URL,
+// the keyboard, reduced motion, HiDPI and a phone-sized screen. Screenshots go to target/e2e/.
+import { test, before, after } from 'node:test';
+import assert from 'node:assert/strict';
+import { startSite, openPage, waitReady, canvasReport, SCREENSHOTS } from './harness.mjs';
+
+const CHAPTERS = [
+  { id: 'intro', preset: 'fig0.2', expect: { a: '1', dt: '0.01', steps: '1257' } },
+  { id: '1', preset: 'fig1.1', expect: { a: '0.3', dt: '0.01', steps: '3000' } },
+  { id: '2', preset: 'fig2.2', expect: { a: '0.001', dt: '0.005', steps: '35000', method: 'thesis' }, note: /swap/ },
+  { id: '3', preset: 'fig3.2', expect: { a: '0.5', dt: '0.001', steps: '30000', method: 'thesis' } },
+  { id: 'closing', preset: 'all0.5', expect: { a: '0.5', dt: '0.001', steps: '30000' } },
+];
+
+let site;
+before(async () => { site = await startSite(); });
+after(async () => { await site?.close(); });
+
+/** The visible chapter's widget, as a selector prefix. */
+const W = (id) => `[data-widget="${id}"]`;
+
+async function tau(page, id) {
+  return Number(await page.textContent(`${W(id)} [data-readout="tau"]`));
+}
+
+async function playing(page, id) {
+  return (await page.getAttribute(`${W(id)} [data-action="play"]`, 'aria-pressed')) === 'true';
+}
+
+async function setPlaying(page, id, on) {
+  if ((await playing(page, id)) !== on) await page.click(`${W(id)} [data-action="play"]`);
+  assert.equal(await playing(page, id), on, `play button shows ${on ? 'playing' : 'paused'}`);
+}
+
+/** Types `value` into the named control and commits it (a change event). */
+async function enter(page, id, name, value) {
+  const input = `${W(id)} [data-param="${name}"]`;
+  await page.fill(input, value);
+  await page.press(input, 'Enter');
+  await page.dispatchEvent(input, 'change');
+}
+
+for (const chapter of CHAPTERS) {
+  test(`chapter ${chapter.id}: draws, plays, pauses, loads its preset, rejects bad input`, async () => {
+    const { page, problems, context } = await openPage(site.browser, `${site.origin}/?chapter=${chapter.id}`);
+    await waitReady(page);
+    assert.equal(await page.isVisible(`[data-chapter="${chapter.id}"]`), true, 'the chapter is shown');
+    assert.match(await page.textContent(`${W(chapter.id)} [data-field="a"] label`), /Amplitude/);
+
+    // Play advances tau, pause holds it.
+    await setPlaying(page, chapter.id, true);
+    const t0 = await tau(page, chapter.id);
+    await page.waitForTimeout(700);
+    const t1 = await tau(page, chapter.id);
+    assert.ok(t1 > t0, `tau advances while playing (${t0} -> ${t1})`);
+    await setPlaying(page, chapter.id, false);
+    await page.waitForTimeout(100);
+    const held = await tau(page, chapter.id);
+    await page.waitForTimeout(500);
+    assert.equal(await tau(page, chapter.id), held, 'tau holds while paused');
+
+    // Every visible canvas is drawn.
+    const canvases = await canvasReport(page);
+    assert.ok(canvases.length >= 3, `animation and plots are visible (${canvases.length} canvases)`);
+    for (const c of canvases) assert.ok(c.drawn, `canvas ${c.id} (${c.width}x${c.height}) is drawn`);
+    await page.screenshot({ path: `${SCREENSHOTS}/chapter-${chapter.id}.png`, fullPage: true });
+
+    // A preset sets its parameters (and the URL names it).
+    await page.click(`${W(chapter.id)} [data-preset="${chapter.preset}"]`);
+    for (const [name, value] of Object.entries(chapter.expect)) {
+      assert.equal(await page.inputValue(`${W(chapter.id)} [data-param="${name}"]`), value, `preset sets ${name}`);
+    }
+    assert.equal(await page.getAttribute(`${W(chapter.id)} [data-preset="${chapter.preset}"]`, 'aria-pressed'), 'true');
+    assert.match(page.url(), new RegExp(`preset=${chapter.preset.replace('.', '\\.')}`));
+    if (chapter.note) assert.match(await page.textContent(`${W(chapter.id)} [data-show="note"]`), chapter.note);
+    await page.waitForTimeout(200);
+    for (const c of await canvasReport(page)) assert.ok(c.drawn, `after the preset, canvas ${c.id} is drawn`);
+    await page.screenshot({ path: `${SCREENSHOTS}/chapter-${chapter.id}-preset.png`, fullPage: true });
+
+    // Bad input: a message beside the control, and the last good run keeps going.
+    await setPlaying(page, chapter.id, true);
+    await enter(page, chapter.id, 'a', 'abc');
+    const message = await page.textContent(`${W(chapter.id)} [data-error-for="a"]`);
+    assert.match(message, /a = "abc": must be a finite number/);
+    assert.equal(await page.getAttribute(`${W(chapter.id)} [data-param="a"]`, 'aria-invalid'), 'true');
+    const before = await tau(page, chapter.id);
+    await page.waitForTimeout(500);
+    assert.ok((await tau(page, chapter.id)) > before, 'the last good run keeps going');
+    await enter(page, chapter.id, 'dt', '0');
+    assert.match(await page.textContent(`${W(chapter.id)} [data-error-for="dt"]`), /dt = 0/);
+    await enter(page, chapter.id, 'a', '0.2');
+    assert.equal(await page.textContent(`${W(chapter.id)} [data-error-for="a"]`), '', 'a good value clears the message');
+
+    assert.deepEqual(problems, [], 'no console error or warning, no page error, no off-origin request');
+    await context.close();
+  });
+}
+
+test('a NaN in the URL shows its message beside the control and the default run goes on', async () => {
+  const { page, problems, context } = await openPage(site.browser, `${site.origin}/?chapter=1&a=NaN&dt=0.02`);
+  await waitReady(page);
+  assert.match(await page.textContent(`${W('1')} [data-error-for="a"]`), /a = "NaN"/);
+  assert.equal(await page.inputValue(`${W('1')} [data-param="dt"]`), '0.02', 'the valid value is taken');
+  await setPlaying(page, '1', true);
+  const t0 = await tau(page, '1');
+  await page.waitForTimeout(400);
+  assert.ok((await tau(page, '1')) > t0);
+  assert.deepEqual(problems, []);
+  await context.close();
+});
+
+test('navigation keeps each chapter state and updates the URL; back returns', async () => {
+  const { page, problems, context } = await openPage(site.browser, `${site.origin}/?chapter=1`);
+  await waitReady(page);
+  await enter(page, '1', 'a', '1.5');
+  assert.match(page.url(), /chapter=1&a=1\.5/);
+  await page.click('[data-nav="2"]');
+  assert.match(page.url(), /chapter=2$/);
+  assert.equal(await page.isVisible('[data-chapter="1"]'), false);
+  assert.equal(await page.getAttribute('[data-nav="2"]', 'aria-current'), 'page');
+  await page.click('[data-nav="1"]');
+  assert.equal(await page.inputValue(`${W('1')} [data-param="a"]`), '1.5', 'chapter 1 kept its amplitude');
+  assert.match(page.url(), /chapter=1&a=1\.5/);
+  await page.goBack();
+  await page.waitForFunction(() => !document.querySelector('[data-chapter="2"]').hidden);
+  assert.deepEqual(problems, []);
+  await context.close();
+});
+
+test('keyboard: space plays and pauses, arrows step; every control has a name', async () => {
+  const { page, problems, context } = await openPage(site.browser, `${site.origin}/?chapter=2`);
+  await waitReady(page);
+  await page.focus('main');
+  await setPlaying(page, '2', false);
+  await page.keyboard.press(' ');
+  assert.equal(await playing(page, '2'), true, 'space plays');
+  await page.keyboard.press(' ');
+  assert.equal(await playing(page, '2'), false, 'space pauses');
+  const t0 = await tau(page, '2');
+  await page.keyboard.press('ArrowRight');
+  await page.waitForTimeout(100);
+  const t1 = await tau(page, '2');
+  assert.ok(t1 > t0, `right arrow steps forward (${t0} -> ${t1})`);
+  await page.keyboard.press('ArrowLeft');
+  await page.waitForTimeout(100);
+  assert.ok((await tau(page, '2')) < t1, 'left arrow steps back');
+  const unnamed = await page.$$eval('[data-widget="2"] :is(button, input, select)', (els) =>
+    els.filter((el) => el.offsetParent !== null).filter((el) => {
+      const label = el.labels && el.labels.length ? el.labels[0].textContent.trim() : '';
+      return !(label || el.getAttribute('aria-label') || el.textContent.trim());
+    }).map((el) => el.outerHTML));
+  assert.deepEqual(unnamed, [], 'every visible control has an accessible name');
+  await page.keyboard.press('Tab');
+  const focused = await page.evaluate(() => document.activeElement && document.activeElement.tagName);
+  assert.ok(focused && focused !== 'BODY', 'Tab moves focus onto a control');
+  assert.deepEqual(problems, []);
+  await context.close();
+});
+
+test('prefers-reduced-motion starts paused', async () => {
+  const context = await site.browser.newContext({ reducedMotion: 'reduce' });
+  const page = await context.newPage();
+  await page.goto(`${site.origin}/?chapter=intro`);
+  await waitReady(page);
+  assert.equal(await playing(page, 'intro'), false);
+  await context.close();
+});
+
+test('HiDPI and a phone-sized screen: sharp canvases, no sideways scrolling', async () => {
+  const context = await site.browser.newContext({ viewport: { width: 390, height: 844 }, deviceScaleFactor: 2 });
+  const page = await context.newPage();
+  const errors = [];
+  page.on('console', (msg) => { if (msg.type() === 'error') errors.push(msg.text()); });
+  await page.goto(`${site.origin}/?chapter=3`);
+  await waitReady(page);
+  await page.waitForTimeout(300);
+  const sizes = await page.$$eval('[data-chapter="3"] canvas', (cs) => cs.map((c) => [c.width, c.clientWidth]));
+  for (const [backing, css] of sizes) assert.equal(backing, 2 * css, 'backing store is css size x dpr');
+  const overflow = await page.evaluate(() => document.documentElement.scrollWidth - window.innerWidth);
+  assert.ok(overflow <= 1, `no horizontal overflow at phone width (${overflow}px)`);
+  await page.screenshot({ path: `${SCREENSHOTS}/phone-chapter-3.png`, fullPage: true });
+  await page.setViewportSize({ width: 700, height: 844 });
+  await page.waitForTimeout(200);
+  const wider = await page.$eval('[data-chapter="3"] canvas.scene', (c) => [c.width, c.clientWidth]);
+  assert.equal(wider[0], 2 * wider[1], 'the canvas follows the window size');
+  assert.deepEqual(errors, []);
+  await context.close();
+});
