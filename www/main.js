@@ -21,7 +21,17 @@ function ensureWidget(chapter, values) {
   if (widgets.has(chapter)) return widgets.get(chapter);
   const root = document.querySelector(`[data-widget="${chapter}"]`);
   root.append(document.getElementById("widget-template").content.cloneNode(true));
-  const widget = new Widget(chapter, root);
+  let widget;
+  try {
+    widget = new Widget(chapter, root);
+  } catch (error) {
+    // This chapter cannot run (its model is missing from this build, say): say so in place
+    // of its widget and keep the rest of the page working.
+    root.textContent = "This chapter's model cannot start: " + String(error && error.message ? error.message : error);
+    root.classList.add("panic");
+    widgets.set(chapter, null);
+    return null;
+  }
   const entry = { widget, root };
   widgets.set(chapter, entry);
   const order = ["preset", ...Object.keys(values).filter((name) => name !== "preset")];
@@ -35,8 +45,9 @@ function ensureWidget(chapter, values) {
 }
 
 function updateUrl(mode) {
-  if (!active || !widgets.has(active)) return;
-  const query = toQuery(widgetState(active, widgets.get(active).widget));
+  const entry = widgets.get(active);
+  if (!entry) return;
+  const query = toQuery(widgetState(active, entry.widget));
   if (query === window.location.search) return;
   if (mode === "push") history.pushState(null, "", query);
   else history.replaceState(null, "", query);
@@ -51,7 +62,7 @@ function showChapter(chapter, values, mode) {
     if (link.dataset.nav === chapter) link.setAttribute("aria-current", "page");
     else link.removeAttribute("aria-current");
   }
-  if (active && active !== chapter && widgets.has(active)) {
+  if (active && active !== chapter && widgets.get(active)) {
     const { widget, root } = widgets.get(active);
     widget.set_playing(false);
     syncPlayButton(root, widget);
@@ -62,7 +73,7 @@ function showChapter(chapter, values, mode) {
 }
 
 function loop(now) {
-  if (active && widgets.has(active)) {
+  if (widgets.get(active)) {
     const { widget, root } = widgets.get(active);
     try {
       widget.frame(now);
@@ -83,7 +94,7 @@ function isTyping(target) {
 }
 
 function onKey(event) {
-  if (!active || event.altKey || event.ctrlKey || event.metaKey) return;
+  if (!widgets.get(active) || event.altKey || event.ctrlKey || event.metaKey) return;
   if (isTyping(event.target)) return;
   const { widget, root } = widgets.get(active);
   if (event.key === " ") widget.set_playing(!widget.playing());
@@ -95,7 +106,7 @@ function onKey(event) {
 }
 
 function onVisibility() {
-  if (!active || !widgets.has(active)) return;
+  if (!widgets.get(active)) return;
   const { widget, root } = widgets.get(active);
   if (document.hidden) {
     resumeOnVisible = widget.playing();

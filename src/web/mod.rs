@@ -6,6 +6,9 @@
 
 pub mod chapter;
 pub mod clock;
+pub mod figures;
+mod figures_analysis;
+mod growth_overlay;
 pub mod readout;
 pub mod runner;
 pub mod settings;

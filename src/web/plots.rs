@@ -86,7 +86,12 @@ impl PlotView {
         }
         let theme = Theme::light().with_scale(self.axes.dpr);
         let mut fig = build(self.kind, runs, tau);
-        let grew = self.ranges.fit(&mut fig);
+        // Plots with fixed ranges redraw their axes when those change; the others grow theirs.
+        let grew = if fig.x_range.is_some() && fig.y_range.is_some() {
+            self.frame.as_ref().is_none_or(|f| !f.matches(&fig))
+        } else {
+            self.ranges.fit(&mut fig)
+        };
         let frame = match (&self.frame, grew) {
             (Some(frame), false) => frame.clone(),
             _ => {

@@ -19,6 +19,21 @@ pub const TRACE_ROWS: usize = 1 << 15;
 /// Most physics steps one frame may take, over all runs together.
 pub const STEP_BUDGET_PER_FRAME: u64 = 40_000;
 
+/// Linear interpolation of a trace column at time `tau` (clamped to the recording).
+pub fn column_at(trace: &Trace, column: Column, tau: f64) -> f64 {
+    let taus = trace.column(Column::Tau);
+    let ys = trace.column(column);
+    let i = taus.partition_point(|&t| t <= tau);
+    match (i.checked_sub(1), taus.get(i)) {
+        (Some(j), Some(&t1)) if t1 > taus[j] => {
+            let f = (tau - taus[j]) / (t1 - taus[j]);
+            ys[j] + f * (ys[i] - ys[j])
+        }
+        (Some(j), _) => ys[j],
+        (None, _) => ys.first().copied().unwrap_or(0.0),
+    }
+}
+
 /// One simulation, its recording and how it ended, if it did.
 pub struct Run {
     /// What it runs and how it is labelled.

@@ -8,6 +8,8 @@ use web_sys::CanvasRenderingContext2d;
 
 use crate::trace::{Column, Trace};
 
+use super::runner::column_at;
+
 use super::runner::Run;
 use super::surface::Surface;
 
@@ -31,21 +33,6 @@ struct Snapshot {
     v2: f64,
     r1: f64,
     r2: f64,
-}
-
-/// Linear interpolation of a trace column at time `tau` (clamped to the recording).
-fn column_at(trace: &Trace, column: Column, tau: f64) -> f64 {
-    let taus = trace.column(Column::Tau);
-    let ys = trace.column(column);
-    let i = taus.partition_point(|&t| t <= tau);
-    match (i.checked_sub(1), taus.get(i)) {
-        (Some(j), Some(&t1)) if t1 > taus[j] => {
-            let f = (tau - taus[j]) / (t1 - taus[j]);
-            ys[j] + f * (ys[i] - ys[j])
-        }
-        (Some(j), _) => ys[j],
-        (None, _) => ys.first().copied().unwrap_or(0.0),
-    }
 }
 
 fn snapshot(trace: &Trace, tau: f64) -> Snapshot {

@@ -59,7 +59,7 @@ impl Widget {
             .iter()
             .map(|&kind| PlotView::create(&container, kind))
             .collect::<Result<Vec<_>, _>>()?;
-        let mut widget = Widget {
+        let widget = Widget {
             settings,
             runner,
             root,

@@ -1,0 +1,123 @@
+//! Browser tests of the page's exported `Widget` (run by `wasm-pack test --headless --chrome`):
+//! the exported API, that its canvases get drawn, that the model advances, and that bad
+//! parameters are rejected with a readable message and without a panic.
+#![cfg(target_arch = "wasm32")]
+
+use relativistic_springs::web::Widget;
+use wasm_bindgen::JsCast;
+use wasm_bindgen_test::*;
+use web_sys::{CanvasRenderingContext2d, HtmlCanvasElement, HtmlElement};
+
+wasm_bindgen_test_configure!(run_in_browser);
+
+/// A widget root like the page's template: a scene canvas, a plot container, readouts.
+fn root() -> HtmlElement {
+    let document = web_sys::window().and_then(|w| w.document()).expect("a document");
+    let root: HtmlElement = document.create_element("div").expect("div").dyn_into().expect("an element");
+    root.set_inner_html(
+        r#"<canvas class="scene" style="display:block;width:640px;height:150px"></canvas>
+           <div class="plots" style="width:640px"></div>
+           <span data-readout="tau"></span><span data-readout="steps"></span>
+           <span data-readout="energy"></span><span data-readout="denergy"></span>
+           <span data-readout="period"></span><span data-readout="exact"></span>
+           <span data-readout="vmax"></span><span data-readout="warning"></span>"#,
+    );
+    document.body().expect("a body").append_child(&root).expect("attached");
+    root
+}
+
+/// True when the canvas holds more than one colour.
+fn drawn(canvas: &HtmlCanvasElement) -> bool {
+    let ctx: CanvasRenderingContext2d = canvas
+        .get_context("2d")
+        .ok()
+        .flatten()
+        .and_then(|c| c.dyn_into().ok())
+        .expect("2d context");
+    let (w, h) = (f64::from(canvas.width()), f64::from(canvas.height()));
+    let data = ctx.get_image_data(0.0, 0.0, w, h).expect("pixels").data().to_vec();
+    data.chunks(4).any(|px| px != &data[..4])
+}
+
+fn canvases(root: &HtmlElement) -> Vec<HtmlCanvasElement> {
+    let list = root.query_selector_all("canvas").expect("query");
+    (0..list.length())
+        .filter_map(|i| list.item(i))
+        .filter_map(|n| n.dyn_into::<HtmlCanvasElement>().ok())
+        .collect()
+}
+
+fn text(root: &HtmlElement, readout: &str) -> String {
+    root.query_selector(&format!("[data-readout=\"{readout}\"]"))
+        .ok()
+        .flatten()
+        .and_then(|e| e.text_content())
+        .unwrap_or_default()
+}
+
+#[wasm_bindgen_test]
+fn every_chapter_builds_and_draws_its_scene_and_plots() {
+    for (chapter, plots) in [("intro", 4), ("1", 5), ("2", 7), ("3", 7), ("closing", 3)] {
+        let root = root();
+        let mut widget = Widget::new(chapter, root.clone()).expect("widget");
+        widget.frame(0.0).expect("first frame");
+        let all = canvases(&root);
+        assert_eq!(all.len(), 1 + 2 * plots, "chapter {chapter}: scene + two layers per plot");
+        for canvas in &all {
+            assert!(drawn(canvas), "chapter {chapter}: canvas {} is drawn", canvas.class_name());
+        }
+        assert_eq!(text(&root, "tau"), "0.000");
+    }
+}
+
+#[wasm_bindgen_test]
+fn unknown_chapter_is_an_error_not_a_panic() {
+    let err = Widget::new("9", root()).err().expect("no chapter 9");
+    let message = js_sys::Error::from(err).message();
+    assert!(String::from(message).contains("chapter"));
+}
+
+#[wasm_bindgen_test]
+fn playing_advances_the_model_and_pausing_holds_it() {
+    let mut widget = Widget::new("2", root()).expect("widget");
+    widget.set_playing(true);
+    widget.frame(1000.0).expect("frame");
+    widget.frame(1100.0).expect("frame"); // 0.1 s at 2 tau/s = 0.2 tau
+    assert!((widget.tau() - 0.2).abs() < 1e-6, "tau = {}", widget.tau());
+    widget.set_playing(false);
+    widget.frame(1200.0).expect("frame");
+    assert!((widget.tau() - 0.2).abs() < 1e-6);
+    widget.step();
+    assert!(widget.tau() > 0.2);
+    widget.step_back();
+    assert!((widget.tau() - 0.2).abs() < 1e-6);
+}
+
+#[wasm_bindgen_test]
+fn bad_parameters_are_rejected_with_a_message_and_the_run_goes_on() {
+    let root = root();
+    let mut widget = Widget::new("2", root.clone()).expect("widget");
+    widget.advance(100);
+    for (name, value, expect) in [("a", "abc", "a = \"abc\""), ("dt", "0", "dt = 0"), ("a", "NaN", "a = \"NaN\"")] {
+        let err = widget.set_param(name, value).err().expect("rejected");
+        let message = String::from(js_sys::Error::from(err).message());
+        assert!(message.contains(expect), "{message}");
+    }
+    assert_eq!(widget.param("a"), "0.05", "the last good value stays");
+    assert!(widget.head_steps() >= 100.0, "the last good run was not restarted");
+    widget.frame(0.0).expect("frame");
+    assert!(text(&root, "steps").parse::<u64>().is_ok());
+}
+
+#[wasm_bindgen_test]
+fn presets_load_the_thesis_figures() {
+    let mut widget = Widget::new("2", root()).expect("widget");
+    widget.load_preset("fig2.2").expect("preset");
+    assert_eq!(widget.run_count(), 3);
+    assert_eq!((widget.param("dt"), widget.param("steps")), ("0.005".into(), "35000".into()));
+    assert_eq!(widget.head_steps(), 35_000.0, "a figure is computed in one go");
+    assert!(widget.note().contains("swap"));
+    assert!(widget.load_preset("fig9").is_err());
+    let pairs = widget.state_pairs();
+    assert_eq!(pairs.length(), 1, "a preset is one permalink value");
+}
