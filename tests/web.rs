@@ -12,17 +12,28 @@ wasm_bindgen_test_configure!(run_in_browser);
 
 /// A widget root like the page's template: a scene canvas, a plot container, readouts.
 fn root() -> HtmlElement {
-    let document = web_sys::window().and_then(|w| w.document()).expect("a document");
-    let root: HtmlElement = document.create_element("div").expect("div").dyn_into().expect("an element");
+    let document = web_sys::window()
+        .and_then(|w| w.document())
+        .expect("a document");
+    let root: HtmlElement = document
+        .create_element("div")
+        .expect("div")
+        .dyn_into()
+        .expect("an element");
     root.set_inner_html(
-        r#"<canvas class="scene" style="display:block;width:640px;height:150px"></canvas>
+        r#"<style>.plots canvas { display: block; width: 640px; height: 260px; }</style>
+           <canvas class="scene" style="display:block;width:640px;height:150px"></canvas>
            <div class="plots" style="width:640px"></div>
            <span data-readout="tau"></span><span data-readout="steps"></span>
            <span data-readout="energy"></span><span data-readout="denergy"></span>
            <span data-readout="period"></span><span data-readout="exact"></span>
            <span data-readout="vmax"></span><span data-readout="warning"></span>"#,
     );
-    document.body().expect("a body").append_child(&root).expect("attached");
+    document
+        .body()
+        .expect("a body")
+        .append_child(&root)
+        .expect("attached");
     root
 }
 
@@ -35,7 +46,11 @@ fn drawn(canvas: &HtmlCanvasElement) -> bool {
         .and_then(|c| c.dyn_into().ok())
         .expect("2d context");
     let (w, h) = (f64::from(canvas.width()), f64::from(canvas.height()));
-    let data = ctx.get_image_data(0.0, 0.0, w, h).expect("pixels").data().to_vec();
+    let data = ctx
+        .get_image_data(0.0, 0.0, w, h)
+        .expect("pixels")
+        .data()
+        .to_vec();
     data.chunks(4).any(|px| px != &data[..4])
 }
 
@@ -62,9 +77,17 @@ fn every_chapter_builds_and_draws_its_scene_and_plots() {
         let mut widget = Widget::new(chapter, root.clone()).expect("widget");
         widget.frame(0.0).expect("first frame");
         let all = canvases(&root);
-        assert_eq!(all.len(), 1 + 2 * plots, "chapter {chapter}: scene + two layers per plot");
+        assert_eq!(
+            all.len(),
+            1 + 2 * plots,
+            "chapter {chapter}: scene + two layers per plot"
+        );
         for canvas in &all {
-            assert!(drawn(canvas), "chapter {chapter}: canvas {} is drawn", canvas.class_name());
+            assert!(
+                drawn(canvas),
+                "chapter {chapter}: canvas {} is drawn",
+                canvas.class_name()
+            );
         }
         assert_eq!(text(&root, "tau"), "0.000");
     }
@@ -72,17 +95,19 @@ fn every_chapter_builds_and_draws_its_scene_and_plots() {
 
 #[wasm_bindgen_test]
 fn unknown_chapter_is_an_error_not_a_panic() {
-    let err = Widget::new("9", root()).err().expect("no chapter 9");
+    let Err(err) = Widget::new("9", root()) else {
+        panic!("chapter 9 was accepted");
+    };
     let message = js_sys::Error::from(err).message();
     assert!(String::from(message).contains("chapter"));
 }
 
 #[wasm_bindgen_test]
 fn playing_advances_the_model_and_pausing_holds_it() {
-    let mut widget = Widget::new("2", root()).expect("widget");
+    let mut widget = Widget::new("1", root()).expect("widget");
     widget.set_playing(true);
     widget.frame(1000.0).expect("frame");
-    widget.frame(1100.0).expect("frame"); // 0.1 s at 2 tau/s = 0.2 tau
+    widget.frame(1100.0).expect("frame"); // 0.1 s at 2 tau/s = 0.2 tau = 20 steps of 0.01
     assert!((widget.tau() - 0.2).abs() < 1e-6, "tau = {}", widget.tau());
     widget.set_playing(false);
     widget.frame(1200.0).expect("frame");
@@ -96,15 +121,24 @@ fn playing_advances_the_model_and_pausing_holds_it() {
 #[wasm_bindgen_test]
 fn bad_parameters_are_rejected_with_a_message_and_the_run_goes_on() {
     let root = root();
-    let mut widget = Widget::new("2", root.clone()).expect("widget");
+    let mut widget = Widget::new("1", root.clone()).expect("widget");
     widget.advance(100);
-    for (name, value, expect) in [("a", "abc", "a = \"abc\""), ("dt", "0", "dt = 0"), ("a", "NaN", "a = \"NaN\"")] {
-        let err = widget.set_param(name, value).err().expect("rejected");
+    for (name, value, expect) in [
+        ("a", "abc", "a = \"abc\""),
+        ("dt", "0", "dt = 0"),
+        ("a", "NaN", "a = \"NaN\""),
+    ] {
+        let Err(err) = widget.set_param(name, value) else {
+            panic!("{name} = {value} was accepted");
+        };
         let message = String::from(js_sys::Error::from(err).message());
         assert!(message.contains(expect), "{message}");
     }
-    assert_eq!(widget.param("a"), "0.05", "the last good value stays");
-    assert!(widget.head_steps() >= 100.0, "the last good run was not restarted");
+    assert_eq!(widget.param("a"), "1", "the last good value stays");
+    assert!(
+        widget.head_steps() >= 100.0,
+        "the last good run was not restarted"
+    );
     widget.frame(0.0).expect("frame");
     assert!(text(&root, "steps").parse::<u64>().is_ok());
 }
@@ -114,10 +148,32 @@ fn presets_load_the_thesis_figures() {
     let mut widget = Widget::new("2", root()).expect("widget");
     widget.load_preset("fig2.2").expect("preset");
     assert_eq!(widget.run_count(), 3);
-    assert_eq!((widget.param("dt"), widget.param("steps")), ("0.005".into(), "35000".into()));
-    assert_eq!(widget.head_steps(), 35_000.0, "a figure is computed in one go");
+    assert_eq!(
+        (widget.param("dt"), widget.param("steps")),
+        ("0.005".into(), "35000".into())
+    );
+    assert_eq!(
+        widget.head_steps(),
+        35_000.0,
+        "a figure is computed in one go"
+    );
     assert!(widget.note().contains("swap"));
     assert!(widget.load_preset("fig9").is_err());
     let pairs = widget.state_pairs();
     assert_eq!(pairs.length(), 1, "a preset is one permalink value");
+}
+
+#[wasm_bindgen_test]
+fn figure_one_one_shows_three_releases() {
+    let mut widget = Widget::new("1", root()).expect("widget");
+    widget.load_preset("fig1.1").expect("preset");
+    assert_eq!(widget.run_count(), 3, "figure 1.1 shows three releases");
+    assert_eq!(widget.param("a"), "0.3");
+    assert_eq!(
+        widget.head_steps(),
+        3000.0,
+        "a figure is computed in one go"
+    );
+    assert!(widget.note().contains("square wave"));
+    widget.frame(0.0).expect("the figure draws");
 }

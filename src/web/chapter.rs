@@ -94,7 +94,8 @@ const FIG_1_1: Preset = Preset {
     dt: 0.01,
     steps: 3000,
     method: Method::Accurate,
-    note: "Figure 1.1: three releases from the classical (a = 0.3) to the ultra-relativistic regime \
+    note:
+        "Figure 1.1: three releases from the classical (a = 0.3) to the ultra-relativistic regime \
            (a = 1.7); the velocity turns into a square wave, the position into a triangle wave.",
 };
 
@@ -225,8 +226,12 @@ impl Chapter {
         match self {
             Chapter::Intro => &[Position, Velocity, Energy, Phase],
             Chapter::Relativistic => &[Position, Velocity, Energy, Phase, PeriodAmplitude],
-            Chapter::Delayed => &[Position, Velocity, Energy, Envelope, Spectrum, Delay, Spacetime],
-            Chapter::Combined => &[Position, Velocity, Energy, HalfPeriod, Delay, Spacetime, Phase],
+            Chapter::Delayed => &[
+                Position, Velocity, Energy, Envelope, Spectrum, Delay, Spacetime,
+            ],
+            Chapter::Combined => &[
+                Position, Velocity, Energy, HalfPeriod, Delay, Spacetime, Phase,
+            ],
             Chapter::Closing => &[Position, Velocity, Energy],
         }
     }

@@ -42,7 +42,8 @@ impl Clock {
     /// at most `cap`. Steps beyond the cap are dropped, not carried: the simulation slows
     /// down instead of falling ever further behind.
     pub fn steps_due(&mut self, now_ms: f64, speed: f64, dt: f64, cap: u64) -> u64 {
-        if !now_ms.is_finite() || !(dt > 0.0) || !(speed > 0.0) {
+        let usable = now_ms.is_finite() && dt > 0.0 && speed > 0.0; // false for NaN too
+        if !usable {
             return 0;
         }
         let elapsed = match self.last_ms {
@@ -57,7 +58,11 @@ impl Clock {
         if whole < 1.0 {
             return 0;
         }
-        let steps = if whole >= cap as f64 { cap } else { whole as u64 };
+        let steps = if whole >= cap as f64 {
+            cap
+        } else {
+            whole as u64
+        };
         if steps == cap {
             self.owed_tau = 0.0;
         } else {

@@ -2,7 +2,7 @@
 //! (exact periods, crossings, envelope, spectrum, growth law) laid over them. Builds plain
 //! `charts::Figure`s; drawing them is `plots.rs`'s job.
 
-use crate::charts::{Figure, Marker, Series, SeriesStyle};
+use crate::charts::{self, line_figure, Curve, Figure, Marker, Series, SeriesStyle};
 use crate::trace::Column;
 
 use super::chapter::PlotKind;
@@ -13,7 +13,7 @@ pub fn caption(kind: PlotKind) -> &'static str {
     match kind {
         PlotKind::Position => "Positions against time (mass 2 thinner; comparison runs dashed).",
         PlotKind::Velocity => "Velocities against time; the grey lines are light speed, ±c.",
-        PlotKind::Energy => "Energy relative to its value at release.",
+        PlotKind::Energy => "Energy: its change since release (relative to it when runs are compared).",
         PlotKind::Phase => "Phase portrait: position against momentum (velocity for Newtonian models).",
         PlotKind::PeriodAmplitude => {
             "Period against amplitude: exact T₁(a), its small- and large-amplitude limits, and the runs."
@@ -55,28 +55,118 @@ fn xy(run: &Run, tau: f64, x: Column, y: Column) -> Vec<(f64, f64)> {
     xs.iter().copied().zip(ys.iter().copied()).collect()
 }
 
-/// A per-run time plot of column `c1` (and `c2` for two-mass runs, thinner).
+/// A per-run time plot of column `c1` (and `c2` for two-mass runs, thinner), with a marker
+/// at the cursor on each run's main curve (so the series layer always shows the present).
 fn time_plot(title: &str, y_label: &str, runs: &[Run], tau: f64, c1: Column, c2: Column) -> Figure {
-    let mut fig = Figure::new(title, "τ", y_label);
+    let mut curves = Vec::new();
     for (i, run) in runs.iter().enumerate() {
+        let t = upto(run, tau, Column::Tau);
         let style = run_style(i, run);
-        fig.series.push(Series::new(run.spec.label.clone(), xy(run, tau, Column::Tau, c1), style));
+        curves.push(Curve::xy(&run.spec.label, t, upto(run, tau, c1)).styled(style));
         if run.spec.params.is_two_mass() {
-            fig.series.push(Series::new("", xy(run, tau, Column::Tau, c2), style.with_width(0.8)));
+            curves.push(Curve::xy("", t, upto(run, tau, c2)).styled(style.with_width(0.8)));
         }
     }
-    fig.legend = runs.len() > 1;
+    let mut fig = line_figure(title, "time τ", y_label, &curves).with_legend(runs.len() > 1);
+    now_markers(&mut fig, runs, tau, c1);
     fig
 }
 
-/// A marker at the cursor on each run's main curve (so the series layer always shows the now).
-fn now_markers(fig: &mut Figure, runs: &[Run], tau: f64, x: Column, y: Column) {
+/// Appends a marker at the cursor on each run's curve of `y` against time.
+fn now_markers(fig: &mut Figure, runs: &[Run], tau: f64, y: Column) {
     for (i, run) in runs.iter().enumerate() {
-        let point = xy(run, tau, x, y).last().copied();
-        if let Some(p) = point {
-            fig.series.push(Series::new("", vec![p], SeriesStyle::markers(i, Marker::Circle)));
+        if let Some(p) = xy(run, tau, Column::Tau, y).last().copied() {
+            fig.series.push(Series::new(
+                "",
+                vec![p],
+                SeriesStyle::markers(i, Marker::Circle),
+            ));
         }
     }
+}
+
+/// Energy: E − E₀ for one run (the charts' energy plot); E/E₀ per run when several are compared.
+fn energy(runs: &[Run], tau: f64) -> Figure {
+    if let [run] = runs {
+        let mut fig = charts::energy(upto(run, tau, Column::Tau), upto(run, tau, Column::Energy));
+        let now = fig.series.first().and_then(|s| s.points.last().copied());
+        if let Some(p) = now {
+            fig.series.push(Series::new(
+                "",
+                vec![p],
+                SeriesStyle::markers(0, Marker::Circle),
+            ));
+        }
+        return fig;
+    }
+    let ratios: Vec<Vec<f64>> = runs
+        .iter()
+        .map(|run| {
+            let e = upto(run, tau, Column::Energy);
+            let e0 = e.first().copied().filter(|v| *v != 0.0).unwrap_or(1.0);
+            e.iter().map(|v| v / e0).collect()
+        })
+        .collect();
+    let curves: Vec<Curve> = runs
+        .iter()
+        .zip(&ratios)
+        .enumerate()
+        .map(|(i, (run, r))| {
+            Curve::xy(&run.spec.label, upto(run, tau, Column::Tau), r).styled(run_style(i, run))
+        })
+        .collect();
+    let mut fig = line_figure("Energy relative to release", "time τ", "E / E₀", &curves);
+    let ends: Vec<(usize, (f64, f64))> = fig
+        .series
+        .iter()
+        .filter_map(|s| s.points.last().map(|p| (s.style.colour, *p)))
+        .collect();
+    for (colour, p) in ends {
+        fig.series.push(Series::new(
+            "",
+            vec![p],
+            SeriesStyle::markers(colour, Marker::Circle),
+        ));
+    }
+    fig
+}
+
+/// Phase portrait of mass 1: (x, p) for relativistic models, (x, v) otherwise; one orbit per run.
+fn phase(runs: &[Run], tau: f64) -> Figure {
+    let relativistic = runs
+        .first()
+        .is_some_and(|r| r.spec.params.model.is_relativistic());
+    let (col, label) = if relativistic {
+        (Column::P1, "momentum p₁")
+    } else {
+        (Column::V1, "velocity v₁")
+    };
+    if let [run] = runs {
+        return charts::phase_portrait(upto(run, tau, Column::X1), upto(run, tau, col), label);
+    }
+    let curves: Vec<Curve> = runs
+        .iter()
+        .enumerate()
+        .map(|(i, run)| {
+            Curve::xy(
+                &run.spec.label,
+                upto(run, tau, Column::X1),
+                upto(run, tau, col),
+            )
+            .styled(run_style(i, run))
+        })
+        .collect();
+    let mut fig = line_figure("Phase portrait", "position x₁", label, &curves);
+    for (i, run) in runs.iter().enumerate() {
+        if let Some(p) = xy(run, tau, Column::X1, col).last().copied() {
+            fig.series.push(Series::new(
+                "",
+                vec![p],
+                SeriesStyle::markers(i, Marker::Circle),
+            ));
+        }
+    }
+    fig
 }
 
 /// Builds the figure of one plot for the runs at cursor `tau`.
@@ -84,20 +174,28 @@ pub fn build(kind: PlotKind, runs: &[Run], tau: f64) -> Figure {
     use super::figures_analysis as an;
     match kind {
         PlotKind::Position => {
-            let mut fig = time_plot("Position", "x", runs, tau, Column::X1, Column::X2);
-            now_markers(&mut fig, runs, tau, Column::Tau, Column::X1);
-            fig
+            time_plot("Position", "position x", runs, tau, Column::X1, Column::X2)
         }
         PlotKind::Velocity => {
-            let mut fig = time_plot("Velocity", "v / c", runs, tau, Column::V1, Column::V2);
-            if runs.iter().any(|r| xy(r, tau, Column::Tau, Column::V1).iter().any(|p| p.1.abs() > 0.5)) {
-                fig = fig.with_hline(1.0, "c").with_hline(-1.0, "−c");
+            let fig = time_plot(
+                "Velocity",
+                "velocity v / c",
+                runs,
+                tau,
+                Column::V1,
+                Column::V2,
+            );
+            let fast = runs
+                .iter()
+                .any(|r| upto(r, tau, Column::V1).iter().any(|v| v.abs() > 0.5));
+            if fast {
+                fig.with_hline(1.0, "c").with_hline(-1.0, "−c")
+            } else {
+                fig
             }
-            now_markers(&mut fig, runs, tau, Column::Tau, Column::V1);
-            fig
         }
-        PlotKind::Energy => an::energy(runs, tau),
-        PlotKind::Phase => an::phase(runs, tau),
+        PlotKind::Energy => energy(runs, tau),
+        PlotKind::Phase => phase(runs, tau),
         PlotKind::PeriodAmplitude => an::period_amplitude(runs, tau),
         PlotKind::Envelope => an::envelope(runs, tau),
         PlotKind::Spectrum => an::spectrum(runs, tau),

@@ -1,157 +1,236 @@
-//! The plots that lay analysis over the recording: energy, phase portrait, period against
-//! amplitude, growth envelope, spectrum, delay, half periods and the spacetime diagram.
+//! The plots that lay analysis over the recording: period against amplitude, growth envelope,
+//! spectrum, delay, half periods and the spacetime diagram. The charts' builders draw the main
+//! run; comparison runs (presets, the other stiffness) are added in their own colours.
 
-use std::f64::consts::{PI, SQRT_2};
-
-use crate::analysis::crossings::{envelope as turning_envelope, half_periods, periods};
 use crate::analysis::crossings::zero_crossings_with_velocity;
-use crate::analysis::exact::{relativistic_period, relativistic_period_large, relativistic_period_small};
+use crate::analysis::crossings::{envelope as turning_envelope, half_periods, periods};
+use crate::analysis::exact::{
+    relativistic_period, relativistic_period_large, relativistic_period_small,
+};
+use crate::analysis::growth::{blow_up_time, growth_envelope};
+use crate::analysis::prediction::{adiabatic_growth, thesis_period_prediction};
 use crate::analysis::spectrum::spectrum as power_spectrum;
-use crate::charts::{Figure, Marker, Series, SeriesStyle};
+use crate::charts::{self, light_signals, nice_bounds, Curve, Figure, Marker, Series, SeriesStyle};
 use crate::params::Model;
 use crate::trace::Column;
 
 use super::figures::{run_style, upto};
 use super::runner::Run;
 
-fn zip(xs: &[f64], ys: &[f64]) -> Vec<(f64, f64)> {
-    xs.iter().copied().zip(ys.iter().copied()).collect()
-}
-
-/// Energy over its release value, per run.
-pub fn energy(runs: &[Run], tau: f64) -> Figure {
-    let mut fig = Figure::new("Energy", "τ", "E / E₀");
-    for (i, run) in runs.iter().enumerate() {
-        let (t, e) = (upto(run, tau, Column::Tau), upto(run, tau, Column::Energy));
-        let e0 = e.first().copied().filter(|v| *v != 0.0).unwrap_or(1.0);
-        let points = t.iter().zip(e).map(|(&t, &e)| (t, e / e0)).collect();
-        fig.series.push(Series::new(run.spec.label.clone(), points, run_style(i, run)));
-    }
-    fig.legend = runs.len() > 1;
-    fig
-}
-
-/// Phase portrait of mass 1: (x, p) for relativistic models, (x, v) otherwise.
-pub fn phase(runs: &[Run], tau: f64) -> Figure {
-    let relativistic = runs.first().is_some_and(|r| r.spec.params.model.is_relativistic());
-    let (col, label) = if relativistic { (Column::P1, "p₁") } else { (Column::V1, "v₁") };
-    let mut fig = Figure::new("Phase portrait", "x₁", label);
-    for (i, run) in runs.iter().enumerate() {
-        let points = zip(upto(run, tau, Column::X1), upto(run, tau, col));
-        let now = points.last().copied();
-        fig.series.push(Series::new(run.spec.label.clone(), points, run_style(i, run)));
-        if let Some(p) = now {
-            fig.series.push(Series::new("", vec![p], SeriesStyle::markers(i, Marker::Circle)));
-        }
-    }
-    fig.legend = runs.len() > 1;
-    fig
-}
-
-/// Measured full period of mass 1 (last one), if two periods have been recorded.
-fn measured_period(run: &Run, tau: f64) -> Option<f64> {
-    let crossings = zero_crossings_with_velocity(
+/// Zero crossings of mass 1 up to `tau`.
+fn crossings(run: &Run, tau: f64) -> Vec<f64> {
+    zero_crossings_with_velocity(
         upto(run, tau, Column::Tau),
         upto(run, tau, Column::X1),
         upto(run, tau, Column::V1),
-    );
-    periods(&crossings).last().map(|p| p.1)
+    )
 }
 
-/// Period against amplitude: exact T1(a), both limits, classical 2π, and each run's period.
+fn marker_series(label: String, points: Vec<(f64, f64)>, i: usize) -> Series {
+    Series::new(label, points, SeriesStyle::markers(i, Marker::Square))
+}
+
+/// Period against amplitude: exact T1(a) with both limits, the main run's measured period, and
+/// the other runs' (figure 1.1's three releases).
 pub fn period_amplitude(runs: &[Run], tau: f64) -> Figure {
-    let a_max = runs.iter().map(|r| r.spec.params.a.abs()).fold(2.0_f64, f64::max) * 1.15;
-    let grid: Vec<f64> = (1..=120).map(|k| a_max * f64::from(k) / 120.0).collect();
-    let curve = |f: fn(f64) -> f64| grid.iter().map(|&a| (a, f(a))).collect::<Vec<_>>();
-    let mut fig = Figure::new("Period against amplitude", "a", "T")
-        .with_series(Series::new("exact T₁(a)", curve(relativistic_period), SeriesStyle::solid(3)))
-        .with_series(Series::new("2π(1 + 3a²/16)", curve(relativistic_period_small), SeriesStyle::dashed(2)))
-        .with_series(Series::new("4a + 4/a", curve(relativistic_period_large), SeriesStyle::dashed(4)))
-        .with_hline(2.0 * PI, "2π")
-        .with_y_range(5.0, 4.0 * a_max + 2.0)
-        .with_x_range(0.0, a_max);
-    for (i, run) in runs.iter().enumerate() {
-        let a = run.spec.params.a.abs();
-        let point = match measured_period(run, tau) {
-            Some(t) => (a, t),
-            None => continue,
-        };
-        let label = format!("{} (measured)", run.spec.label);
-        fig.series.push(Series::new(label, vec![point], SeriesStyle::markers(i, Marker::Square).with_width(2.0)));
+    let a_max = runs
+        .iter()
+        .map(|r| r.spec.params.a.abs())
+        .fold(2.0_f64, f64::max)
+        * 1.15;
+    let a: Vec<f64> = (1..=120).map(|k| a_max * f64::from(k) / 120.0).collect();
+    let curve = |f: fn(f64) -> f64| a.iter().map(|&a| f(a)).collect::<Vec<_>>();
+    let measured = |run: &Run| {
+        periods(&crossings(run, tau))
+            .last()
+            .map(|p| (run.spec.params.a.abs(), p.1))
+    };
+    let current = runs.first().and_then(measured);
+    let (exact, small, large) = (
+        curve(relativistic_period),
+        curve(relativistic_period_small),
+        curve(relativistic_period_large),
+    );
+    let mut fig = charts::period_amplitude(&a, &exact, &small, &large, current);
+    fig = fig.with_x_range(0.0, a_max);
+    for (i, run) in runs.iter().enumerate().skip(1) {
+        if let Some(p) = measured(run) {
+            fig.series
+                .push(marker_series(run.spec.label.clone(), vec![p], 3 + i));
+        }
+    }
+    if fig.y_range.is_none() {
+        fig = fig.with_y_range(5.0, 4.0 * a_max + 4.0);
     }
     fig
 }
 
-/// Amplitude envelope of mass 1 per run, with the growth law and its blow-up time.
+/// The growth law of a run, if it is a symmetric delayed release from rest.
+fn growth_law(run: &Run, tau: f64) -> Option<(Vec<(f64, f64)>, f64)> {
+    let p = &run.spec.params;
+    if p.model != Model::Delayed || p.x2.is_some() || p.v1 != 0.0 || p.v2 != 0.0 {
+        return None;
+    }
+    let a = p.a.abs();
+    let star = blow_up_time(a);
+    let end = tau.max(1.0).min(0.97 * star);
+    let grid: Vec<f64> = (0..=200).map(|k| end * f64::from(k) / 200.0).collect();
+    Some((growth_envelope(a, &grid), star))
+}
+
+fn envelope_of(run: &Run, tau: f64) -> Vec<(f64, f64)> {
+    turning_envelope(
+        upto(run, tau, Column::Tau),
+        upto(run, tau, Column::X1),
+        upto(run, tau, Column::V1),
+    )
+}
+
+/// Amplitude envelope of mass 1 with the growth law and its blow-up time; other runs added.
 pub fn envelope(runs: &[Run], tau: f64) -> Figure {
-    let mut fig = Figure::new("Growth envelope", "τ", "amplitude |x₁|");
-    for (i, run) in runs.iter().enumerate() {
-        let points = turning_envelope(
-            upto(run, tau, Column::Tau),
-            upto(run, tau, Column::X1),
-            upto(run, tau, Column::V1),
-        );
-        let style = SeriesStyle::solid(i).with_width(1.2).with_marker(Marker::Circle);
-        fig.series.push(Series::new(run.spec.label.clone(), points, style));
-        super::growth_overlay::add(&mut fig, i, run, tau);
+    let Some(main) = runs.first() else {
+        return Figure::default();
+    };
+    let (law, star) = growth_law(main, tau).map_or((Vec::new(), None), |(l, s)| (l, Some(s)));
+    let mut fig = charts::amplitude_envelope(&envelope_of(main, tau), &law, star);
+    for (i, run) in runs.iter().enumerate().skip(1) {
+        let style = SeriesStyle::solid(i + 1)
+            .with_marker(Marker::Circle)
+            .with_width(1.2);
+        fig.series.push(Series::new(
+            run.spec.label.clone(),
+            envelope_of(run, tau),
+            style,
+        ));
+        if let Some((law, _)) = growth_law(run, tau) {
+            fig.series.push(Series::new(
+                "",
+                law,
+                SeriesStyle::dashed(i + 1).with_width(1.0),
+            ));
+        }
+    }
+    if runs.len() > 1 {
+        fig.series[0].label = runs[0].spec.label.clone();
+        fig.y_range = None; // the runs differ by orders of magnitude: fit them all
     }
     fig
 }
 
-/// Power spectrum of x1 per run, with the undelayed frequency.
+/// Normalised power spectrum of x1 (peak = 1) and its peak frequency.
+fn spectrum_of(run: &Run, tau: f64) -> Option<(Vec<f64>, Vec<f64>, f64)> {
+    let x = upto(run, tau, Column::X1);
+    if x.len() < 16 {
+        return None;
+    }
+    let s = power_spectrum(x, run.spec.params.dt * run.trace.stride() as f64);
+    let top = s.power.iter().copied().fold(0.0_f64, f64::max);
+    let scale = if top > 0.0 { 1.0 / top } else { 1.0 };
+    let power = s.power.iter().map(|p| p * scale).collect();
+    let peak = s.peak();
+    Some((s.freq, power, peak))
+}
+
+/// Spectrum of x1 with √2/2π marked; other runs' spectra added.
 pub fn spectrum(runs: &[Run], tau: f64) -> Figure {
-    let f0 = SQRT_2 / (2.0 * PI);
-    let mut fig = Figure::new("Spectrum of x₁", "frequency f", "power (normalised)")
-        .with_vline(f0, "√2/2π")
-        .with_x_range(0.0, 4.0 * f0);
-    for (i, run) in runs.iter().enumerate() {
-        let x = upto(run, tau, Column::X1);
-        let spacing = run.spec.params.dt * run.trace.stride() as f64;
-        if x.len() < 16 {
-            continue;
+    let Some((freq, power, peak)) = runs.first().and_then(|r| spectrum_of(r, tau)) else {
+        return charts::spectrum(&[], &[], None)
+            .with_x_range(0.0, 1.0)
+            .with_y_range(0.0, 1.05);
+    };
+    let mut fig = charts::spectrum(&freq, &power, Some(peak)).with_y_range(0.0, 1.05);
+    fig.y_label = "power (peak = 1)".into();
+    for (i, run) in runs.iter().enumerate().skip(1) {
+        if let Some((f, p, _)) = spectrum_of(run, tau) {
+            let c = Curve::xy(&run.spec.label, &f, &p)
+                .styled(SeriesStyle::solid(i + 1).with_width(1.2));
+            fig.series.push(c.to_series(SeriesStyle::solid(i + 1)));
         }
-        let s = power_spectrum(x, spacing);
-        let top = s.power.iter().copied().fold(0.0_f64, f64::max);
-        let scale = if top > 0.0 { 1.0 / top } else { 1.0 };
-        let points = s.freq.iter().zip(&s.power).filter(|(f, _)| **f <= 4.0 * f0).map(|(&f, &p)| (f, p * scale)).collect();
-        fig.series.push(Series::new(run.spec.label.clone(), points, SeriesStyle::solid(i).with_width(1.4)));
     }
-    fig.with_y_range(0.0, 1.05)
+    if runs.len() > 1 {
+        fig.series[0].label = runs[0].spec.label.clone();
+    }
+    fig
 }
 
-/// The delay tau - r1 (and tau - r2, thinner) against tau.
+/// The delay τ − r of both masses for the main run; mass 1's for the others.
 pub fn delay(runs: &[Run], tau: f64) -> Figure {
-    let mut fig = Figure::new("Delay of the news", "τ", "τ − r");
-    for (i, run) in runs.iter().enumerate() {
+    let Some(main) = runs.first() else {
+        return Figure::default();
+    };
+    let t = upto(main, tau, Column::Tau);
+    let mut fig = charts::delay(t, upto(main, tau, Column::R1), upto(main, tau, Column::R2));
+    for (i, run) in runs.iter().enumerate().skip(1) {
         let t = upto(run, tau, Column::Tau);
-        for (col, width, label) in [(Column::R1, 1.6, run.spec.label.clone()), (Column::R2, 0.8, String::new())] {
-            let points = t.iter().zip(upto(run, tau, col)).map(|(&t, &r)| (t, t - r)).collect();
-            fig.series.push(Series::new(label, points, run_style(i, run).with_width(width)));
+        let lag: Vec<f64> = t
+            .iter()
+            .zip(upto(run, tau, Column::R1))
+            .map(|(t, r)| t - r)
+            .collect();
+        let c = Curve::xy(&run.spec.label, t, &lag);
+        fig.series.push(c.to_series(run_style(i + 1, run)));
+    }
+    fig
+}
+
+/// Half periods of every run with the thesis's and the adiabatic prediction for the main run.
+pub fn half_period(runs: &[Run], tau: f64) -> Figure {
+    let measured: Vec<(String, Vec<(f64, f64)>)> = runs
+        .iter()
+        .map(|r| (r.spec.label.clone(), half_periods(&crossings(r, tau))))
+        .collect();
+    let mut predictions: Vec<(String, Vec<(f64, f64)>)> = Vec::new();
+    if let Some(main) = runs
+        .first()
+        .filter(|r| r.spec.params.model == Model::Combined)
+    {
+        let (a, k) = (main.spec.params.a.abs(), main.spec.params.stiffness);
+        let end = tau.max(1.0);
+        let grid: Vec<f64> = (0..=200).map(|i| end * f64::from(i) / 200.0).collect();
+        let half = |pts: Vec<crate::analysis::prediction::PredictionPoint>| {
+            pts.iter()
+                .map(|p| (p.tau, p.half_period()))
+                .collect::<Vec<_>>()
+        };
+        if let Ok(points) = thesis_period_prediction(a, k, &grid) {
+            predictions.push(("thesis: T₂(A(τ))/2".into(), half(points)));
+        }
+        if let Ok(points) = adiabatic_growth(a, k, end, end / 200.0) {
+            predictions.push(("adiabatic".into(), half(points)));
         }
     }
-    fig.legend = runs.len() > 1;
-    fig
+    let m: Vec<Curve> = measured.iter().map(|(l, p)| Curve::pairs(l, p)).collect();
+    let p: Vec<Curve> = predictions
+        .iter()
+        .map(|(l, p)| Curve::pairs(l, p))
+        .collect();
+    charts::half_period(&m, &p)
 }
 
-/// Half periods of mass 1 per run, with the predictions for this run's release.
-pub fn half_period(runs: &[Run], tau: f64) -> Figure {
-    let mut fig = Figure::new("Half period", "τ", "half period");
-    for (i, run) in runs.iter().enumerate() {
-        let crossings = zero_crossings_with_velocity(
-            upto(run, tau, Column::Tau),
-            upto(run, tau, Column::X1),
-            upto(run, tau, Column::V1),
-        );
-        let style = run_style(i, run).with_marker(Marker::Circle);
-        fig.series.push(Series::new(run.spec.label.clone(), half_periods(&crossings), style));
-    }
-    if let Some(main) = runs.first().filter(|r| r.spec.params.model == Model::Combined) {
-        super::growth_overlay::add_period_predictions(&mut fig, main, tau);
-    }
-    fig
-}
-
-/// Spacetime diagram of the main run: world lines and light signals, the latest window.
+/// Spacetime diagram of the main run, in pages of time so that the axes change rarely.
 pub fn spacetime(runs: &[Run], tau: f64) -> Figure {
-    super::growth_overlay::spacetime(runs, tau)
+    let Some(run) = runs.first() else {
+        return Figure::default();
+    };
+    let extent = [Column::X1, Column::X2]
+        .iter()
+        .flat_map(|&c| run.trace.column(c).iter())
+        .fold(1e-6_f64, |m, x| m.max(x.abs()));
+    let (lo_x, hi_x) = nice_bounds(-1.1 * extent, 1.1 * extent);
+    let window = 1.5 * (hi_x - lo_x);
+    let page = (tau / (window / 2.0)).floor();
+    let lo = ((page - 1.0) * window / 2.0).max(0.0);
+    let (t, x1, x2) = (
+        upto(run, tau, Column::Tau),
+        upto(run, tau, Column::X1),
+        upto(run, tau, Column::X2),
+    );
+    let start = t.partition_point(|&s| s < lo);
+    let every = ((t.len() - start) / 12).max(1);
+    let mut signals = light_signals(t, x1, upto(run, tau, Column::R1), x2, every);
+    signals.extend(light_signals(t, x2, upto(run, tau, Column::R2), x1, every));
+    signals.retain(|s| s.test.1 >= lo);
+    charts::spacetime(&t[start..], &x1[start..], &x2[start..], &signals)
+        .with_x_range(lo_x, hi_x)
+        .with_y_range(lo, lo + window)
 }

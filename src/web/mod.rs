@@ -8,7 +8,6 @@ pub mod chapter;
 pub mod clock;
 pub mod figures;
 mod figures_analysis;
-mod growth_overlay;
 pub mod readout;
 pub mod runner;
 pub mod settings;

@@ -9,7 +9,9 @@ pub fn install() {
     ONCE.call_once(|| {
         std::panic::set_hook(Box::new(|info| {
             console_error_panic_hook::hook(info);
-            show_on_page(&format!("The simulation stopped on an internal error: {info}"));
+            show_on_page(&format!(
+                "The simulation stopped on an internal error: {info}"
+            ));
         }));
     });
 }

@@ -7,7 +7,9 @@ use plotters_canvas::CanvasBackend;
 use wasm_bindgen::{JsCast, JsValue};
 use web_sys::{Element, HtmlCanvasElement};
 
-use crate::charts::{draw_axes, draw_series, reduce_to_columns, Frame, LiveRanges, Theme};
+use crate::charts::{
+    draw_axes, draw_series, reduce_to_columns, ChartError, Frame, LiveRanges, Theme,
+};
 
 use super::chapter::PlotKind;
 use super::figures::{build, caption, is_slow};
@@ -24,7 +26,9 @@ pub struct PlotView {
 }
 
 fn canvas(document: &web_sys::Document, class: &str) -> Result<HtmlCanvasElement, JsValue> {
-    let canvas = document.create_element("canvas")?.dyn_into::<HtmlCanvasElement>()?;
+    let canvas = document
+        .create_element("canvas")?
+        .dyn_into::<HtmlCanvasElement>()?;
     canvas.set_class_name(class);
     Ok(canvas)
 }
@@ -78,6 +82,22 @@ impl PlotView {
         self.frame = None;
     }
 
+    /// A canvas too small for axes and a plot (a very narrow window) says so instead.
+    fn too_small(&mut self) -> Result<(), JsValue> {
+        self.frame = None;
+        for surface in [&self.axes, &self.series] {
+            let (w, h) = surface.device_size();
+            surface.ctx.set_transform(1.0, 0.0, 0.0, 1.0, 0.0, 0.0)?;
+            surface.ctx.clear_rect(0.0, 0.0, f64::from(w), f64::from(h));
+        }
+        self.axes.use_css_pixels()?;
+        self.axes.ctx.set_fill_style_str("#4a4a4a");
+        self.axes.ctx.set_font("13px sans-serif");
+        self.axes
+            .ctx
+            .fill_text("Too small to plot: widen the window.", 8.0, 20.0)
+    }
+
     /// Redraws the plot for the runs at cursor `tau`. Slow plots (analysis of the whole
     /// recording) are only rebuilt when `slow_due`.
     pub fn draw(&mut self, runs: &[Run], tau: f64, slow_due: bool) -> Result<(), JsValue> {
@@ -97,7 +117,11 @@ impl PlotView {
             _ => {
                 let backend = CanvasBackend::with_canvas_object(self.axes.canvas.clone())
                     .ok_or_else(|| JsValue::from_str("the plot canvas has no 2d context"))?;
-                let frame = draw_axes(&fig, &backend.into_drawing_area(), &theme).map_err(js)?;
+                let frame = match draw_axes(&fig, &backend.into_drawing_area(), &theme) {
+                    Ok(frame) => frame,
+                    Err(ChartError::TooSmall { .. }) => return self.too_small(),
+                    Err(e) => return Err(js(e)),
+                };
                 self.frame = Some(frame.clone());
                 frame
             }
@@ -106,8 +130,12 @@ impl PlotView {
             s.points = reduce_to_columns(&s.points, frame.x_range(), frame.plot_width());
         }
         let (w, h) = self.series.device_size();
-        self.series.ctx.set_transform(1.0, 0.0, 0.0, 1.0, 0.0, 0.0)?;
-        self.series.ctx.clear_rect(0.0, 0.0, f64::from(w), f64::from(h));
+        self.series
+            .ctx
+            .set_transform(1.0, 0.0, 0.0, 1.0, 0.0, 0.0)?;
+        self.series
+            .ctx
+            .clear_rect(0.0, 0.0, f64::from(w), f64::from(h));
         let backend = CanvasBackend::with_canvas_object(self.series.canvas.clone())
             .ok_or_else(|| JsValue::from_str("the plot canvas has no 2d context"))?;
         draw_series(&fig, &backend.into_drawing_area(), &frame, &theme).map_err(js)

@@ -3,7 +3,7 @@
 //! retarded time jumping back, a run that had to stop). Computed from the recording up to the
 //! cursor, so they agree with what the animation shows.
 
-use crate::analysis::crossings::{periods, zero_crossings_with_velocity};
+use crate::analysis::crossings::{envelope, periods, zero_crossings_with_velocity};
 use crate::analysis::exact::{
     classical_period, coupled_period, relativistic_period, rest_frame_lab_period,
     two_mass_relativistic_period, two_mass_rest_frame_lab_period,
@@ -29,7 +29,7 @@ pub struct Readouts {
     pub period: String,
     /// The exact (or reference) period for this model and amplitude.
     pub exact: String,
-    /// Fastest speed so far over all runs, as a fraction of c.
+    /// Fastest speed of the main run so far, as a fraction of c.
     pub vmax: String,
     /// Warnings, one sentence each; empty when all is well.
     pub warning: String,
@@ -44,7 +44,10 @@ pub fn reference_period(params: &Params, amp: f64) -> (f64, &'static str) {
         Model::Relativistic if rest => (rest_frame_lab_period(amp), "exact, rest-frame"),
         Model::Relativistic => (relativistic_period(amp), "exact T₁(a)"),
         Model::Delayed => (coupled_period(), "undelayed 2π/√2"),
-        Model::Combined if rest => (two_mass_rest_frame_lab_period(amp), "no delay, at current A"),
+        Model::Combined if rest => (
+            two_mass_rest_frame_lab_period(amp),
+            "no delay, at current A",
+        ),
         Model::Combined => (two_mass_relativistic_period(amp), "T₂(A), current A"),
     }
 }
@@ -70,7 +73,11 @@ pub fn readouts(runs: &[Run], tau: f64) -> Readouts {
     let energy = t.column(Column::Energy);
     let (e0, e) = (energy[0], energy[row]);
     let denergy = if e0 != 0.0 {
-        format!("{} ({:+.2e} relative)", fmt_sig(e - e0), (e - e0) / e0.abs())
+        format!(
+            "{} ({:+.2e} relative)",
+            fmt_sig(e - e0),
+            (e - e0) / e0.abs()
+        )
     } else {
         fmt_sig(e - e0)
     };
@@ -80,10 +87,12 @@ pub fn readouts(runs: &[Run], tau: f64) -> Readouts {
         &t.column(Column::V1)[..end],
     );
     let crossings = zero_crossings_with_velocity(taus, x1, v1);
-    let period = periods(&crossings).last().map_or("–".to_string(), |p| fmt_sig(p.1));
-    let amp = current_amplitude(x1, main.spec.params.a);
+    let period = periods(&crossings)
+        .last()
+        .map_or("–".to_string(), |p| fmt_sig(p.1));
+    let amp = current_amplitude(main, end);
     let (exact, what) = reference_period(&main.spec.params, amp);
-    let vmax = runs.iter().map(|r| max_speed(r, tau)).fold(0.0, f64::max);
+    let vmax = max_speed(main, tau);
     Readouts {
         tau: format!("{tau:.3}"),
         steps: ((tau / main.spec.params.dt).round() as u64).to_string(),
@@ -96,22 +105,38 @@ pub fn readouts(runs: &[Run], tau: f64) -> Readouts {
     }
 }
 
-/// The largest |x1| over the last recorded stretch (about one period), or `a` at the start.
-fn current_amplitude(x1: &[f64], a: f64) -> f64 {
-    let tail = &x1[x1.len().saturating_sub(64)..];
-    let m = tail.iter().fold(0.0_f64, |m, x| m.max(x.abs()));
-    if m > 0.0 && m.is_finite() && x1.len() > 64 {
-        m
-    } else {
-        a.abs()
+/// The amplitude the reference period is taken at: from the energy for the conservative
+/// one-mass models (a release with speed swings wider than `a`), from the last turning point
+/// for the delayed models, whose amplitude grows.
+fn current_amplitude(run: &Run, end: usize) -> f64 {
+    let p = &run.spec.params;
+    let t = &run.trace;
+    let e0 = t.column(Column::Energy)[0];
+    let from_energy = match p.model {
+        Model::Classical => (2.0 * e0).sqrt(),
+        Model::Relativistic if p.stiffness == Stiffness::Plain => (2.0 * (e0 - 1.0)).sqrt(),
+        _ => f64::NAN,
+    };
+    if from_energy.is_finite() {
+        return from_energy;
     }
+    let (taus, x1, v1) = (
+        &t.column(Column::Tau)[..end],
+        &t.column(Column::X1)[..end],
+        &t.column(Column::V1)[..end],
+    );
+    envelope(taus, x1, v1).last().map_or(p.a.abs(), |e| e.1)
 }
 
 /// Fastest |v| of either mass up to `tau`.
 fn max_speed(run: &Run, tau: f64) -> f64 {
     let end = run.row_at(tau) + 1;
     let t = &run.trace;
-    let fold = |c: Column| t.column(c)[..end].iter().fold(0.0_f64, |m, v| m.max(v.abs()));
+    let fold = |c: Column| {
+        t.column(c)[..end]
+            .iter()
+            .fold(0.0_f64, |m, v| m.max(v.abs()))
+    };
     let m = fold(Column::V1);
     if run.spec.params.is_two_mass() {
         m.max(fold(Column::V2))
@@ -125,13 +150,19 @@ fn warnings(runs: &[Run], tau: f64) -> String {
     let mut out = Vec::new();
     let named = runs.len() > 1;
     for run in runs {
-        let who = if named { format!(" ({})", run.spec.label) } else { String::new() };
+        let who = if named {
+            format!(" ({})", run.spec.label)
+        } else {
+            String::new()
+        };
         let light = run.sim.events().iter().find_map(|e| match e {
             Event::LightSpeed { tau: t, mass, .. } if *t <= tau => Some((*t, *mass)),
             _ => None,
         });
         if let Some((t, mass)) = light {
-            out.push(format!("⚠ Mass {mass} reached light speed at τ = {t:.2}{who}."));
+            out.push(format!(
+                "⚠ Mass {mass} reached light speed at τ = {t:.2}{who}."
+            ));
         }
         let jump = run.sim.events().iter().find_map(|e| match e {
             Event::LookbackJump { tau: t, .. } if *t <= tau => Some(*t),
@@ -165,7 +196,10 @@ mod tests {
         let out = readouts(r.runs(), r.head_tau());
         assert!(out.warning.contains("light speed"), "{}", out.warning);
         let vmax: f64 = out.vmax.parse().expect("a number");
-        assert!((vmax - 1.5).abs() < 1e-3, "classical top speed is a: {vmax}");
+        assert!(
+            (vmax - 1.5).abs() < 1e-3,
+            "classical top speed is a: {vmax}"
+        );
         assert!(out.exact.starts_with("6.28319"), "{}", out.exact);
     }
 
@@ -177,5 +211,6 @@ mod tests {
         // T1(1) = 7.38068454944 (physics.md); leapfrog at dt = 0.01 is well within 1e-3.
         assert!((measured - 7.380_684_549_44).abs() < 1e-3, "{measured}");
         assert!(out.denergy.contains("relative"));
+        assert!(out.exact.starts_with("7.38068"), "{}", out.exact);
     }
 }

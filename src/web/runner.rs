@@ -93,7 +93,10 @@ pub struct Runner {
 impl Runner {
     /// Starts the runs from release; a fixed-length run is computed to its end at once.
     pub fn new(specs: Vec<RunSpec>, length: u64) -> Result<Runner, SpringsError> {
-        let runs = specs.into_iter().map(Run::new).collect::<Result<Vec<_>, _>>()?;
+        let runs = specs
+            .into_iter()
+            .map(Run::new)
+            .collect::<Result<Vec<_>, _>>()?;
         let mut runner = Runner {
             runs,
             length,
@@ -183,7 +186,9 @@ impl Runner {
             self.forward(1);
             return;
         }
-        let Some(main) = self.runs.first() else { return };
+        let Some(main) = self.runs.first() else {
+            return;
+        };
         let taus = main.trace.column(Column::Tau);
         let row = main.row_at(self.view_tau());
         match taus.get(row + 1) {
@@ -195,7 +200,9 @@ impl Runner {
 
     /// One step backward through the recording (stops at the release).
     pub fn step_back(&mut self) {
-        let Some(main) = self.runs.first() else { return };
+        let Some(main) = self.runs.first() else {
+            return;
+        };
         let taus = main.trace.column(Column::Tau);
         let row = main.row_at(self.view_tau());
         self.view = Some(taus.get(row.saturating_sub(1)).copied().unwrap_or(0.0));
@@ -209,7 +216,11 @@ impl Runner {
 
     /// Moves the cursor to `fraction` (0 = release, 1 = head) of the recording.
     pub fn scrub(&mut self, fraction: f64) {
-        let f = if fraction.is_finite() { fraction.clamp(0.0, 1.0) } else { 1.0 };
+        let f = if fraction.is_finite() {
+            fraction.clamp(0.0, 1.0)
+        } else {
+            1.0
+        };
         self.view = if f >= 1.0 && self.length == 0 {
             None
         } else {
@@ -288,6 +299,9 @@ mod tests {
         r.frame(0.0, 100.0);
         r.frame(100.0, 100.0); // 10 tau owed, more than the run holds
         assert!((r.view_tau() - 5.0).abs() < 1e-9);
-        assert!(!r.playing(), "playback stops at the end of a fixed-length run");
+        assert!(
+            !r.playing(),
+            "playback stops at the end of a fixed-length run"
+        );
     }
 }

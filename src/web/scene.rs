@@ -49,9 +49,15 @@ fn snapshot(trace: &Trace, tau: f64) -> Snapshot {
 
 /// Largest |x| of either mass over the recording (sets a lane's scale), at least 1e-9.
 fn extent(trace: &Trace, two_mass: bool) -> f64 {
-    let mut m = trace.column(Column::X1).iter().fold(1e-9_f64, |m, x| m.max(x.abs()));
+    let mut m = trace
+        .column(Column::X1)
+        .iter()
+        .fold(1e-9_f64, |m, x| m.max(x.abs()));
     if two_mass {
-        m = trace.column(Column::X2).iter().fold(m, |m, x| m.max(x.abs()));
+        m = trace
+            .column(Column::X2)
+            .iter()
+            .fold(m, |m, x| m.max(x.abs()));
     }
     if m.is_finite() {
         m
@@ -97,7 +103,11 @@ impl Lane {
         // The track, and its centre mark (equilibrium).
         line(ctx, left, y, right, y, "#c9c5b9", 1.0);
         line(ctx, centre, y - 5.0, centre, y + 5.0, "#c9c5b9", 1.0);
-        let (from, to) = if two { (px(s.x2), px(s.x1)) } else { (left, px(s.x1)) };
+        let (from, to) = if two {
+            (px(s.x2), px(s.x1))
+        } else {
+            (left, px(s.x1))
+        };
         if !two {
             wall(ctx, left, y);
         }
@@ -107,9 +117,20 @@ impl Lane {
             mass(ctx, px(s.x2), y, self.colour, "2", true)?;
             arrow(ctx, px(s.x2), y, s.v2)?;
         }
-        mass(ctx, px(s.x1), y, self.colour, if two { "1" } else { "" }, false)?;
+        mass(
+            ctx,
+            px(s.x1),
+            y,
+            self.colour,
+            if two { "1" } else { "" },
+            false,
+        )?;
         arrow(ctx, px(s.x1), y, s.v1)?;
-        let speed = if two { s.v1.abs().max(s.v2.abs()) } else { s.v1.abs() };
+        let speed = if two {
+            s.v1.abs().max(s.v2.abs())
+        } else {
+            s.v1.abs()
+        };
         gauge(ctx, self.width - GAUGE_PX, self.top + 16.0, speed)?;
         ctx.set_fill_style_str(INK);
         ctx.set_font("12px sans-serif");
@@ -138,7 +159,7 @@ impl Lane {
         ghost(ctx, px(seen2), y, self.colour)?;
         ghost(ctx, px(seen1), y, self.colour)?;
         let delay = (tau - s.r1).max(tau - s.r2);
-        if !(delay > 1e-9) {
+        if delay.is_nan() || delay <= 1e-9 {
             return Ok(());
         }
         // Pulses leave each mass at regular emission times; each is drawn while in flight.
@@ -147,7 +168,10 @@ impl Lane {
         let oldest = tau - 1.5 * delay;
         ctx.set_fill_style_str(SIGNAL);
         while emitted >= oldest.max(0.0) {
-            for (src, dst, now_dst) in [(Column::X2, Column::X1, s.x1), (Column::X1, Column::X2, s.x2)] {
+            for (src, dst, now_dst) in [
+                (Column::X2, Column::X1, s.x1),
+                (Column::X1, Column::X2, s.x2),
+            ] {
                 let xs = column_at(trace, src, emitted);
                 let dir = (column_at(trace, dst, emitted) - xs).signum();
                 let pos = xs + dir * (tau - emitted);
@@ -204,7 +228,14 @@ fn coil(ctx: &CanvasRenderingContext2d, a: f64, b: f64, y: f64, colour: &str) {
     ctx.stroke();
 }
 
-fn mass(ctx: &CanvasRenderingContext2d, x: f64, y: f64, colour: &str, label: &str, hollow: bool) -> Result<(), JsValue> {
+fn mass(
+    ctx: &CanvasRenderingContext2d,
+    x: f64,
+    y: f64,
+    colour: &str,
+    label: &str,
+    hollow: bool,
+) -> Result<(), JsValue> {
     ctx.begin_path();
     ctx.arc(x, y, MASS_R, 0.0, std::f64::consts::TAU)?;
     ctx.set_fill_style_str(if hollow { "#ffffff" } else { colour });
@@ -249,7 +280,11 @@ fn arrow(ctx: &CanvasRenderingContext2d, x: f64, y: f64, v: f64) -> Result<(), J
         return Ok(());
     }
     let len = (v * 40.0).clamp(-80.0, 80.0);
-    let colour = if v.abs() >= 1.0 { FASTER_THAN_LIGHT } else { INK };
+    let colour = if v.abs() >= 1.0 {
+        FASTER_THAN_LIGHT
+    } else {
+        INK
+    };
     let ya = y - MASS_R - 8.0;
     line(ctx, x, ya, x + len, ya, colour, 2.0);
     let head = 5.0_f64.min(len.abs()) * len.signum();
@@ -266,16 +301,28 @@ fn arrow(ctx: &CanvasRenderingContext2d, x: f64, y: f64, v: f64) -> Result<(), J
 /// The light-speed gauge: |v| on a bar from 0 to 1.5 c with a mark at c.
 fn gauge(ctx: &CanvasRenderingContext2d, x: f64, y: f64, speed: f64) -> Result<(), JsValue> {
     let (w, h) = (GAUGE_PX - 16.0, 10.0);
-    let frac = if speed.is_finite() { (speed / 1.5).clamp(0.0, 1.0) } else { 1.0 };
+    let frac = if speed.is_finite() {
+        (speed / 1.5).clamp(0.0, 1.0)
+    } else {
+        1.0
+    };
     ctx.set_fill_style_str("#ebe8df");
     ctx.fill_rect(x, y + 14.0, w, h);
-    ctx.set_fill_style_str(if speed >= 1.0 { FASTER_THAN_LIGHT } else { "#0072b2" });
+    ctx.set_fill_style_str(if speed >= 1.0 {
+        FASTER_THAN_LIGHT
+    } else {
+        "#0072b2"
+    });
     ctx.fill_rect(x, y + 14.0, w * frac, h);
     line(ctx, x + w / 1.5, y + 10.0, x + w / 1.5, y + 28.0, INK, 1.5);
     ctx.set_font("11px sans-serif");
     ctx.set_text_align("left");
     ctx.set_fill_style_str(if speed >= 1.0 { FASTER_THAN_LIGHT } else { INK });
-    let text = if speed.is_finite() { format!("|v|/c = {speed:.3}") } else { "|v|/c = ∞".into() };
+    let text = if speed.is_finite() {
+        format!("|v|/c = {speed:.3}")
+    } else {
+        "|v|/c = ∞".into()
+    };
     ctx.fill_text(&text, x, y + 8.0)?;
     ctx.set_fill_style_str(MUTED);
     ctx.fill_text("c", x + w / 1.5 + 3.0, y + 36.0)?;

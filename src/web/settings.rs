@@ -87,7 +87,13 @@ impl Settings {
             "speed" => next.speed = parse_speed(text)?,
             "steps" => next.steps = parse_steps(text)?,
             "preset" => return self.load_preset(text.trim()),
-            _ => return Err(invalid("parameter", name, "must be one of a, x2, v1, v2, dt, method, stiffness, speed, steps, preset")),
+            _ => {
+                return Err(invalid(
+                    "parameter",
+                    name,
+                    "must be one of a, x2, v1, v2, dt, method, stiffness, speed, steps, preset",
+                ))
+            }
         }
         for spec in next.runs() {
             spec.params.validate()?;
@@ -143,7 +149,16 @@ impl Settings {
             None => defaults,
         };
         const NAMES: [&str; 10] = [
-            "preset", "a", "x2", "v1", "v2", "dt", "steps", "method", "stiffness", "speed",
+            "preset",
+            "a",
+            "x2",
+            "v1",
+            "v2",
+            "dt",
+            "steps",
+            "method",
+            "stiffness",
+            "speed",
         ];
         NAMES
             .iter()
@@ -225,7 +240,11 @@ impl Settings {
 fn parse_speed(text: &str) -> Result<f64, SpringsError> {
     match parse_number("speed", text) {
         Ok(v) if (0.01..=1000.0).contains(&v) => Ok(v),
-        _ => Err(invalid("speed", text, "must be a number in [0.01, 1000] (tau per second)")),
+        _ => Err(invalid(
+            "speed",
+            text,
+            "must be a number in [0.01, 1000] (tau per second)",
+        )),
     }
 }
 
@@ -249,7 +268,13 @@ mod tests {
     fn bad_values_are_rejected_and_leave_settings_unchanged() {
         let mut s = Settings::new(Chapter::Delayed);
         let before = s.clone();
-        for (name, value) in [("a", "abc"), ("dt", "0"), ("a", "NaN"), ("steps", "-3"), ("speed", "0")] {
+        for (name, value) in [
+            ("a", "abc"),
+            ("dt", "0"),
+            ("a", "NaN"),
+            ("steps", "-3"),
+            ("speed", "0"),
+        ] {
             let err = s.set(name, value).expect_err(name);
             assert!(err.to_string().contains(name), "{err}");
             assert_eq!(s, before, "{name} = {value} changed the settings");
@@ -264,7 +289,10 @@ mod tests {
         s.set("dt", " 0.004 ").expect("dt");
         s.set("x2", "-0.03").expect("x2");
         s.set("steps", "1000").expect("steps");
-        assert_eq!((s.params.a, s.params.dt, s.params.x2), (0.02, 0.004, Some(-0.03)));
+        assert_eq!(
+            (s.params.a, s.params.dt, s.params.x2),
+            (0.02, 0.004, Some(-0.03))
+        );
         assert_eq!(s.get("dt"), "0.004");
         assert_eq!(s.get("steps"), "1000");
         s.set("x2", "").expect("symmetric release");
@@ -278,7 +306,10 @@ mod tests {
         s.set("a", "0.03").expect("a");
         s.set("method", "thesis").expect("method");
         let pairs = s.changed();
-        assert_eq!(pairs, vec![("a", "0.03".to_string()), ("method", "thesis".to_string())]);
+        assert_eq!(
+            pairs,
+            vec![("a", "0.03".to_string()), ("method", "thesis".to_string())]
+        );
         let mut back = Settings::new(Chapter::Delayed);
         for (name, value) in &pairs {
             back.set(name, value).expect("round trip");

@@ -67,6 +67,7 @@ impl Surface {
 
     /// Sets the transform so that drawing happens in CSS pixels.
     pub fn use_css_pixels(&self) -> Result<(), JsValue> {
-        self.ctx.set_transform(self.dpr, 0.0, 0.0, self.dpr, 0.0, 0.0)
+        self.ctx
+            .set_transform(self.dpr, 0.0, 0.0, self.dpr, 0.0, 0.0)
     }
 }

@@ -81,7 +81,8 @@ impl Widget {
         if !(moved || resized || self.dirty) {
             return Ok(());
         }
-        let slow_due = self.dirty || now_ms - self.last_slow_ms >= SLOW_REFRESH_MS || !self.runner.playing();
+        let slow_due =
+            self.dirty || now_ms - self.last_slow_ms >= SLOW_REFRESH_MS || !self.runner.playing();
         let tau = self.runner.view_tau();
         draw_scene(&self.scene, self.runner.runs(), tau)?;
         for plot in &mut self.plots {
@@ -175,7 +176,9 @@ impl Widget {
 
     /// What the reader should know about the loaded preset (errata included), or "".
     pub fn note(&self) -> String {
-        self.settings.preset.map_or(String::new(), |p| p.note.to_string())
+        self.settings
+            .preset
+            .map_or(String::new(), |p| p.note.to_string())
     }
 
     /// The names of the parameter controls this chapter shows, space separated.
@@ -214,7 +217,10 @@ impl Widget {
 
     /// Steps recorded by the main run (the head of the recording).
     pub fn head_steps(&self) -> f64 {
-        self.runner.runs().first().map_or(0.0, |r| r.sim.steps() as f64)
+        self.runner
+            .runs()
+            .first()
+            .map_or(0.0, |r| r.sim.steps() as f64)
     }
 
     /// For benchmarks and tests: advances every open-ended run by `steps` steps at once.
@@ -262,7 +268,8 @@ impl Widget {
         ];
         for (name, text, old) in fields {
             if text != old {
-                find(&self.root, &format!("[data-readout=\"{name}\"]"))?.set_text_content(Some(text));
+                find(&self.root, &format!("[data-readout=\"{name}\"]"))?
+                    .set_text_content(Some(text));
             }
         }
         self.shown = next;
