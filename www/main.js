@@ -45,9 +45,9 @@ function ensureWidget(chapter, values) {
 }
 
 function updateUrl(mode) {
+  if (!active) return;
   const entry = widgets.get(active);
-  if (!entry) return;
-  const query = toQuery(widgetState(active, entry.widget));
+  const query = toQuery(entry ? widgetState(active, entry.widget) : { chapter: active, values: {} });
   if (query === window.location.search) return;
   if (mode === "push") history.pushState(null, "", query);
   else history.replaceState(null, "", query);
