@@ -8,7 +8,7 @@ use crate::analysis::exact::{
     relativistic_period, relativistic_period_large, relativistic_period_small,
 };
 use crate::analysis::growth::{blow_up_time, growth_envelope};
-use crate::analysis::prediction::{adiabatic_growth, thesis_period_prediction};
+use crate::analysis::prediction::{adiabatic_growth, thesis_prediction, PredictionPoint};
 use crate::analysis::spectrum::spectrum as power_spectrum;
 use crate::charts::{self, light_signals, nice_bounds, Curve, Figure, Marker, Series, SeriesStyle};
 use crate::params::Model;
@@ -187,15 +187,16 @@ pub fn half_period(runs: &[Run], tau: f64) -> Figure {
         let (a, k) = (main.spec.params.a.abs(), main.spec.params.stiffness);
         let end = tau.max(1.0);
         let grid: Vec<f64> = (0..=200).map(|i| end * f64::from(i) / 200.0).collect();
-        let half = |pts: Vec<crate::analysis::prediction::PredictionPoint>| {
+        let half = |pts: Vec<PredictionPoint>| {
             pts.iter()
                 .map(|p| (p.tau, p.half_period()))
                 .collect::<Vec<_>>()
         };
-        if let Ok(points) = thesis_period_prediction(a, k, &grid) {
+        if let Ok(points) = thesis_prediction(a, k, &grid) {
             predictions.push(("thesis: T₂(A(τ))/2".into(), half(points)));
         }
-        if let Ok(points) = adiabatic_growth(a, k, end, end / 200.0) {
+        // Steps of at least 0.01 and at most 400 of them: cheap at any run length.
+        if let Ok(points) = adiabatic_growth(a, k, end, (end / 400.0).max(0.01)) {
             predictions.push(("adiabatic".into(), half(points)));
         }
     }
