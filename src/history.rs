@@ -38,6 +38,8 @@ pub struct History {
     max_abs_x: f64,
     max_abs_v: f64,
     clamped: Cell<u64>,
+    kink_segment: u64,
+    kink: (f64, [f64; 2]),
 }
 
 impl History {
@@ -63,6 +65,8 @@ impl History {
             max_abs_x: x0.abs(),
             max_abs_v: v0.abs(),
             clamped: Cell::new(0),
+            kink_segment: u64::MAX,
+            kink: (0.0, [0.0; 2]),
         }
     }
 
@@ -144,6 +148,18 @@ impl History {
         Ok(())
     }
 
+    /// Records the state (x, v) at time t inside segment k (between nodes k and k + 1) where
+    /// the motion is less smooth (the masses met: the acceleration has a kink). That segment is
+    /// then interpolated in two pieces. Only the latest such point is kept: a sub-light lookback
+    /// never reaches behind the last meeting.
+    pub fn set_kink(&mut self, k: u64, t: f64, x: f64, v: f64) {
+        let (s0, s1) = (k as f64 * self.h, (k + 1) as f64 * self.h);
+        if t - s0 > 1e-9 * self.h && s1 - t > 1e-9 * self.h {
+            self.kink_segment = k;
+            self.kink = (t, [x, v]);
+        }
+    }
+
     /// Forgets nodes older than index k (the newest two are always kept).
     pub fn forget_before(&mut self, k: u64) {
         let k = k.min(self.last().saturating_sub(1));
@@ -193,7 +209,21 @@ impl History {
         let theta = u - k as f64;
         let n0 = self.nodes[k as usize & self.mask];
         let n1 = self.nodes[(k + 1) as usize & self.mask];
+        if k == self.kink_segment && theta <= 1.0 {
+            return self.eval_kinked(k, s, n0, n1);
+        }
         hermite_scaled(n0, n1, self.h, self.inv_h, theta)
+    }
+
+    #[cold]
+    fn eval_kinked(&self, k: u64, s: f64, n0: [f64; 2], n1: [f64; 2]) -> Point {
+        let (t, nk) = self.kink;
+        let (s0, s1) = (k as f64 * self.h, (k + 1) as f64 * self.h);
+        if s < t {
+            hermite(n0, nk, t - s0, (s - s0) / (t - s0))
+        } else {
+            hermite(nk, n1, s1 - t, (s - t) / (s1 - t))
+        }
     }
 }
 

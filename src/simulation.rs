@@ -172,6 +172,12 @@ impl Simulation {
         self.max_speed
     }
 
+    /// History points stored for the retarded times (0 for one-mass models): bounded by the
+    /// lookback, not by the length of the run.
+    pub fn history_points(&self) -> usize {
+        self.engine.history_points()
+    }
+
     /// Proper time of the mass, for the one-mass relativistic model (`None` otherwise).
     pub fn proper_time(&self) -> Option<f64> {
         self.engine.proper_time()

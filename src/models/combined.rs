@@ -24,6 +24,10 @@ impl TwoMass for Combined {
         p / gamma_of_momentum(p)
     }
     #[inline]
+    fn displacement(&self, p: f64, dt: f64) -> f64 {
+        dt * p / gamma_of_momentum(p)
+    }
+    #[inline]
     fn force(&self, x: f64, p: f64, source_retarded: f64) -> f64 {
         match self.stiffness {
             Stiffness::Plain => source_retarded - x,

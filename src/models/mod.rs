@@ -56,6 +56,10 @@ pub trait OneMass {
 pub trait TwoMass {
     /// dx/dtau as a function of the momentum.
     fn velocity(&self, p: f64) -> f64;
+    /// dt times the velocity, rounded the way the thesis appendix writes it (dt p / gamma).
+    fn displacement(&self, p: f64, dt: f64) -> f64 {
+        dt * self.velocity(p)
+    }
     /// dp/dtau of a test mass at (x, p) whose source was at `source_retarded` at the retarded time.
     fn force(&self, x: f64, p: f64, source_retarded: f64) -> f64;
     /// The momentum that goes with an initial velocity.

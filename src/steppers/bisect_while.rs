@@ -86,8 +86,10 @@ pub fn grid_retarded_index(
     check: NeighbourCheck,
 ) -> u64 {
     let reach = x_test.abs() + src.max_abs();
+    // The appendix's form j dt - Length[x1] dt on 1-based indices, rounding included.
+    let now = (c + 1) as f64 * dt;
     let f = |k: u64| {
-        let lag = (k as f64 - c as f64) * dt;
+        let lag = (k + 1) as f64 * dt - now;
         match src.get(k) {
             Some(y) => lag + (x_test - y).abs(),
             None => lag + reach,

@@ -48,6 +48,10 @@ pub trait Engine {
     fn sample(&self) -> Sample;
     /// The values watched for events, cheaper than a full sample.
     fn watch(&self) -> Watch;
+    /// Stored history points (both masses), the memory that grows with the lookback.
+    fn history_points(&self) -> usize {
+        0
+    }
     /// The mass's proper time, for one-mass relativistic models.
     fn proper_time(&self) -> Option<f64> {
         None

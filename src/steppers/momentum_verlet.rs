@@ -69,7 +69,7 @@ impl<M: TwoMass> Engine for MomentumVerlet<M> {
             let k = grid_retarded_index(src, c, x, h, self.check);
             let y = src.get(k).unwrap_or(f64::NAN);
             *out = [
-                x_prev + 2.0 * h * self.model.velocity(p),
+                self.model.displacement(p, 2.0 * h) + x_prev,
                 p_prev + 2.0 * h * self.model.force(x, p, y),
             ];
             self.r[i] = k as f64 * h;
@@ -88,6 +88,10 @@ impl<M: TwoMass> Engine for MomentumVerlet<M> {
         self.x[1].forget_before(grid_oldest_needed(c + 1, h, m0, m1));
         self.x[0].forget_before(grid_oldest_needed(c + 1, h, m1, m0));
         Ok(())
+    }
+
+    fn history_points(&self) -> usize {
+        self.x[0].len() + self.x[1].len()
     }
 
     fn steps(&self) -> u64 {

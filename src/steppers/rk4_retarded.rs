@@ -30,6 +30,8 @@ pub struct RetardedRk4<M> {
     v: [f64; 2],
     hist: [History; 2],
     roots: [Root; 2],
+    /// dr/dtau of both roots at the start of the previous step (for second-order guesses).
+    rate_prev: [f64; 2],
     released: [bool; 2],
     release_x: [f64; 2],
     fast: bool,
@@ -37,11 +39,24 @@ pub struct RetardedRk4<M> {
     pub split_steps: u64,
 }
 
+/// Where the right-hand side is not smooth.
+#[derive(Debug, Clone, Copy, PartialEq)]
+enum Break {
+    /// The masses meet: r = tau and the force has a kink.
+    Meeting,
+    /// The news of mass j's release reaches mass i (r_i = 0): the source's acceleration jumps.
+    Release(usize),
+}
+
+/// Time and state where the masses met inside a step, if they did.
+type Kink = Option<(f64, [f64; 4])>;
+
 /// End state of one RK4 step and the last stage's roots and positions (for the next guesses).
 struct StepOut {
     y: [f64; 4],
     roots4: [Root; 2],
     x4: [f64; 2],
+    rate0: [f64; 2],
 }
 
 impl<M: TwoMass> RetardedRk4<M> {
@@ -57,6 +72,7 @@ impl<M: TwoMass> RetardedRk4<M> {
             v: [v1, v2],
             hist,
             roots: [Root::default(); 2],
+            rate_prev: [f64::NAN; 2],
             released: [false; 2],
             release_x: [x1, x2],
             fast: v1.abs() >= 1.0 || v2.abs() >= 1.0,
@@ -95,7 +111,17 @@ impl<M: TwoMass> RetardedRk4<M> {
         let k1 = self.derivs(y0, r0);
         let v0 = [k1[0], k1[2]];
         let y2 = add(&k1, 0.5 * hh);
-        let g2 = [0, 1].map(|i| r0[i].r + 0.5 * hh * r0[i].dr_dt(v0[i]));
+        let rate0 = [0, 1].map(|i| r0[i].dr_dt(v0[i]));
+        let g2 = [0, 1].map(|i| {
+            // Quadratic in time when the previous full step's rate is known.
+            let bend = (rate0[i] - self.rate_prev[i]) / self.h;
+            let bend = if hh == self.h && bend.is_finite() {
+                bend
+            } else {
+                0.0
+            };
+            r0[i].r + 0.5 * hh * rate0[i] + 0.125 * hh * hh * bend
+        });
         let r2 = self.solve(t0 + 0.5 * hh, &y2, g2);
         let k2 = self.derivs(&y2, &r2);
         let y3 = add(&k2, 0.5 * hh);
@@ -112,6 +138,7 @@ impl<M: TwoMass> RetardedRk4<M> {
             y,
             roots4: r4,
             x4: [y4[0], y4[2]],
+            rate0,
         }
     }
 
@@ -121,9 +148,9 @@ impl<M: TwoMass> RetardedRk4<M> {
     }
 
     /// Times strictly inside (t0, t0 + h) where the right-hand side breaks, from the trial step.
-    fn breaks(&self, t0: f64, y0: &[f64; 4], y1: &[f64; 4]) -> ([f64; 3], usize) {
+    fn breaks(&self, t0: f64, y0: &[f64; 4], y1: &[f64; 4]) -> ([(f64, Break); 3], usize) {
         let h = self.h;
-        let mut out = [0.0; 3];
+        let mut out = [(0.0, Break::Meeting); 3];
         let mut n = 0;
         let (d0, d1) = (y0[0] - y0[2], y1[0] - y1[2]);
         let meet = d0 * d1 < 0.0;
@@ -134,7 +161,10 @@ impl<M: TwoMass> RetardedRk4<M> {
         let v0 = self.v;
         let v1 = [m.velocity(y1[1]), m.velocity(y1[3])];
         if meet {
-            out[n] = hermite_zero(d0, d1, v0[0] - v0[1], v1[0] - v1[1], h);
+            out[n] = (
+                hermite_zero(d0, d1, v0[0] - v0[1], v1[0] - v1[1], h),
+                Break::Meeting,
+            );
             n += 1;
         }
         for i in 0..2 {
@@ -157,16 +187,63 @@ impl<M: TwoMass> RetardedRk4<M> {
                         hi = mid;
                     }
                 }
-                out[n] = 0.5 * (lo + hi);
+                out[n] = (0.5 * (lo + hi), Break::Release(i));
                 n += 1;
             }
         }
         let found = &mut out[..n];
-        found.sort_by(f64::total_cmp);
-        for t in found.iter_mut() {
+        found.sort_by(|a, b| a.0.total_cmp(&b.0));
+        for (t, _) in found.iter_mut() {
             *t = t0 + *t * h;
         }
         (out, n)
+    }
+
+    /// How far the state y at time t is from break `kind`, and the rate it closes at: a Newton
+    /// correction -residual / rate moves the break time onto the integrated trajectory.
+    fn break_residual(&self, kind: Break, t: f64, y: &[f64; 4]) -> (f64, f64) {
+        let v = [self.model.velocity(y[1]), self.model.velocity(y[3])];
+        match kind {
+            Break::Meeting => (y[0] - y[2], v[0] - v[1]),
+            Break::Release(i) => {
+                let d = y[2 * i] - self.release_x[1 - i];
+                (t - d.abs(), 1.0 - d.signum() * v[i])
+            }
+        }
+    }
+
+    /// The step redone in pieces ending at the breaks; each break time is then corrected by
+    /// Newton on the pieces' own end states, and the step redone, until the corrections vanish.
+    fn split_step(&self, t0: f64, y0: &[f64; 4], breaks: &mut [(f64, Break)]) -> (StepOut, Kink) {
+        let h = self.h;
+        let mut out = self.rk4(t0, y0, h, &self.roots);
+        let mut kink = None;
+        for _pass in 0..4 {
+            let (mut t, mut y, mut roots) = (t0, *y0, self.roots);
+            let mut largest: f64 = 0.0;
+            for (tb, kind) in breaks.iter_mut() {
+                if *tb - t <= 1e-12 * h || *tb >= t0 + h {
+                    continue;
+                }
+                out = self.rk4(t, &y, *tb - t, &roots);
+                (t, y) = (*tb, out.y);
+                if *kind == Break::Meeting {
+                    kink = Some((t, y));
+                }
+                roots = self.solve(t, &y, Self::end_guess(&out));
+                let (residual, rate) = self.break_residual(*kind, t, &y);
+                let correction = -residual / rate;
+                if correction.is_finite() {
+                    largest = largest.max(correction.abs());
+                    *tb = (*tb + correction).clamp(t0, t0 + h);
+                }
+            }
+            out = self.rk4(t, &y, t0 + h - t, &roots);
+            if largest <= 1e-14 * h {
+                break;
+            }
+        }
+        (out, kink)
     }
 
     fn forget_unreachable(&mut self, tau: f64) {
@@ -193,19 +270,18 @@ impl<M: TwoMass> Engine for RetardedRk4<M> {
         let t0 = self.steps as f64 * h;
         let y0 = self.y;
         let mut out = self.rk4(t0, &y0, h, &self.roots);
-        let (breaks, n) = self.breaks(t0, &y0, &out.y);
+        self.rate_prev = out.rate0;
+        let (mut breaks, n) = self.breaks(t0, &y0, &out.y);
         if n > 0 {
             self.split_steps += 1;
-            let (mut t, mut y, mut roots) = (t0, y0, self.roots);
-            for &tb in &breaks[..n] {
-                if tb - t <= 1e-12 * h {
-                    continue;
-                }
-                out = self.rk4(t, &y, tb - t, &roots);
-                (t, y) = (tb, out.y);
-                roots = self.solve(t, &y, Self::end_guess(&out));
+            let kink;
+            (out, kink) = self.split_step(t0, &y0, &mut breaks[..n]);
+            if let Some((t, y)) = kink {
+                let k = self.steps;
+                let m = &self.model;
+                self.hist[0].set_kink(k, t, y[0], m.velocity(y[1]));
+                self.hist[1].set_kink(k, t, y[2], m.velocity(y[3]));
             }
-            out = self.rk4(t, &y, t0 + h - t, &roots);
         }
         if !out.y.iter().all(|v| v.is_finite()) {
             return Err(SpringsError::NonFinite { tau: t0 + h });
@@ -224,6 +300,10 @@ impl<M: TwoMass> Engine for RetardedRk4<M> {
         }
         self.forget_unreachable(tau);
         Ok(())
+    }
+
+    fn history_points(&self) -> usize {
+        self.hist[0].len() + self.hist[1].len()
     }
 
     fn steps(&self) -> u64 {

@@ -83,6 +83,10 @@ impl Engine for ThesisVerlet {
         Ok(())
     }
 
+    fn history_points(&self) -> usize {
+        self.x[0].len() + self.x[1].len()
+    }
+
     fn steps(&self) -> u64 {
         self.n
     }
