@@ -1,0 +1,183 @@
+//! Export of what a widget shows: a recorded run as CSV with the columns of `springs simulate`,
+//! and a plot as an SVG document drawn by the same chart code as the canvas (`charts::to_svg`).
+//!
+//! The text-making parts name no browser API and are tested natively; the `Widget` methods the
+//! page's export buttons call exist only on wasm32.
+
+use std::fmt::Write;
+
+use crate::charts::{reduce_to_columns, to_svg, ChartError, Figure};
+use crate::cli::csv::sample_columns;
+use crate::trace::{Column, Trace};
+
+use super::chapter::PlotKind;
+use super::figures::build;
+use super::runner::Run;
+
+/// Columns per pixel of an exported plot's width: finer than the page, so print stays smooth.
+const SVG_COLUMNS_PER_PX: u32 = 2;
+
+/// The CSV of a recorded trace: a header naming `columns`, then one row per recorded sample, each
+/// number in Rust's shortest round-trip form (parsing it gives back the exact `f64`).
+pub fn trace_csv(trace: &Trace, columns: &[Column]) -> String {
+    let names: Vec<&str> = columns.iter().map(|c| c.as_str()).collect();
+    let mut out = String::with_capacity(32 + trace.len() * columns.len() * 22);
+    out.push_str(&names.join(","));
+    out.push('\n');
+    let data: Vec<&[f64]> = columns.iter().map(|&c| trace.column(c)).collect();
+    for row in 0..trace.len() {
+        for (i, column) in data.iter().enumerate() {
+            if i > 0 {
+                out.push(',');
+            }
+            // Writing to a String cannot fail.
+            let _ = write!(out, "{:?}", column[row]);
+        }
+        out.push('\n');
+    }
+    out
+}
+
+/// The CSV of one run: the columns `springs simulate` writes for its model.
+pub fn run_csv(run: &Run) -> String {
+    trace_csv(&run.trace, sample_columns(run.spec.params.is_two_mass()))
+}
+
+/// A short name for a plot, for file names: "position", "period-amplitude", ...
+pub fn plot_slug(kind: PlotKind) -> &'static str {
+    match kind {
+        PlotKind::Position => "position",
+        PlotKind::Velocity => "velocity",
+        PlotKind::Energy => "energy",
+        PlotKind::Phase => "phase",
+        PlotKind::PeriodAmplitude => "period-amplitude",
+        PlotKind::Envelope => "envelope",
+        PlotKind::Spectrum => "spectrum",
+        PlotKind::Delay => "delay",
+        PlotKind::HalfPeriod => "half-period",
+        PlotKind::Spacetime => "spacetime",
+    }
+}
+
+/// Reduces every series of `fig` to a few points per column of a `width` px plot (the drawn
+/// envelope is unchanged; an SVG of a 10^5-point run stays small).
+fn reduce_for_print(fig: &mut Figure, width: u32) {
+    let xs = fig.series.iter().flat_map(|s| s.points.iter()).map(|p| p.0);
+    let finite = xs.filter(|x| x.is_finite());
+    let (lo, hi) = finite.fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), x| (lo.min(x), hi.max(x)));
+    let range = fig.x_range.unwrap_or((lo, hi));
+    let columns = width.saturating_mul(SVG_COLUMNS_PER_PX);
+    for s in &mut fig.series {
+        s.points = reduce_to_columns(&s.points, range, columns);
+    }
+}
+
+/// The plot `kind` of `runs` at cursor `tau` as an SVG document of `width` × `height` px.
+pub fn plot_svg(kind: PlotKind, runs: &[Run], tau: f64, width: u32, height: u32) -> Result<String, ChartError> {
+    let mut fig = build(kind, runs, tau);
+    reduce_for_print(&mut fig, width);
+    to_svg(&fig, width, height)
+}
+
+#[cfg(target_arch = "wasm32")]
+mod wasm {
+    use wasm_bindgen::prelude::*;
+
+    use super::super::widget::Widget;
+    use super::{plot_slug, plot_svg, run_csv};
+
+    fn js_error(message: String) -> JsValue {
+        js_sys::Error::new(&message).into()
+    }
+
+    #[wasm_bindgen]
+    impl Widget {
+        /// Run `run` (0 = the main one) as CSV text, with the columns of `springs simulate`.
+        pub fn export_csv(&self, run: usize) -> Result<String, JsValue> {
+            let runs = self.export_runs();
+            let count = runs.len();
+            runs.get(run)
+                .map(run_csv)
+                .ok_or_else(|| js_error(format!("run {run}: this widget has {count} runs")))
+        }
+
+        /// Plot `plot` (in page order) as an SVG document of `width` × `height` px, at the cursor.
+        pub fn export_svg(&self, plot: usize, width: u32, height: u32) -> Result<String, JsValue> {
+            let kinds = self.export_plot_kinds();
+            let kind = *kinds
+                .get(plot)
+                .ok_or_else(|| js_error(format!("plot {plot}: this widget has {} plots", kinds.len())))?;
+            plot_svg(kind, self.export_runs(), self.tau(), width, height).map_err(|e| js_error(e.to_string()))
+        }
+
+        /// The plots' short names (for file names), in page order.
+        pub fn export_plot_names(&self) -> Vec<String> {
+            self.export_plot_kinds().iter().map(|&k| plot_slug(k).to_string()).collect()
+        }
+
+        /// The runs' legend labels, main run first.
+        pub fn export_run_labels(&self) -> Vec<String> {
+            self.export_runs().iter().map(|r| r.spec.label.clone()).collect()
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::params::{Model, Params};
+    use crate::simulation::Simulation;
+
+    fn recorded(model: Model, steps: usize) -> Trace {
+        let params = Params {
+            model,
+            ..Params::default()
+        };
+        let mut sim = Simulation::new(&params).expect("default parameters are valid");
+        let mut trace = Trace::new(1024);
+        trace.push(&sim.sample());
+        for _ in 0..steps {
+            sim.step().expect("a short run steps");
+            trace.push(&sim.sample());
+        }
+        trace
+    }
+
+    #[test]
+    fn csv_has_the_simulate_header_and_one_exact_row_per_sample() {
+        let trace = recorded(Model::Classical, 10);
+        let text = trace_csv(&trace, sample_columns(false));
+        let lines: Vec<&str> = text.lines().collect();
+        assert_eq!(lines[0], "tau,x1,v1,p1,energy");
+        assert_eq!(lines.len(), 1 + 11);
+        let last: Vec<f64> = lines[11]
+            .split(',')
+            .map(|f| f.parse().expect("a number"))
+            .collect();
+        let expected: Vec<f64> = [Column::Tau, Column::X1, Column::V1, Column::P1, Column::Energy]
+            .iter()
+            .map(|&c| trace.column(c)[10])
+            .collect();
+        assert_eq!(last, expected, "numbers round-trip exactly");
+    }
+
+    #[test]
+    fn two_mass_csv_adds_the_second_mass_and_retarded_times() {
+        let trace = recorded(Model::Delayed, 3);
+        let text = trace_csv(&trace, sample_columns(true));
+        assert_eq!(text.lines().next(), Some("tau,x1,v1,p1,energy,x2,v2,p2,r1,r2"));
+        assert!(text.lines().skip(1).all(|l| l.split(',').count() == 10));
+    }
+
+    #[test]
+    fn print_reduction_keeps_a_long_series_small_and_its_extremes() {
+        use crate::charts::{Series, SeriesStyle};
+        let points: Vec<(f64, f64)> = (0..100_000).map(|i| (i as f64 * 1e-3, (i as f64 * 1e-3).sin())).collect();
+        let mut fig = Figure::new("t", "x", "y").with_series(Series::new("s", points, SeriesStyle::solid(0)));
+        reduce_for_print(&mut fig, 400);
+        let kept = &fig.series[0].points;
+        assert!(kept.len() <= 4 * 800 + 16, "{} points kept", kept.len());
+        let max = kept.iter().map(|p| p.1).fold(f64::NEG_INFINITY, f64::max);
+        assert!((max - 1.0).abs() < 1e-9, "the peak survives: {max}");
+    }
+}

@@ -1,0 +1,75 @@
+// The permalink state module (www/state.js) on its own, in Node: reading a query string, writing
+// one, and listing what was ignored with why. The widget is a stand-in that validates like the
+// real one (which the browser tests use): it throws an Error with a message on a bad value.
+import { test } from 'node:test';
+import assert from 'node:assert/strict';
+import { parseQuery, toQuery, linkTo, restoreValues, describeIgnored, widgetState } from '../../www/state.js';
+
+/** A stand-in widget for chapter 2: fields a, dt, method; a must be a number, dt in (0, 0.1]. */
+function fakeWidget() {
+  const values = { a: '0.01', dt: '0.005', method: 'accurate', preset: '', speed: '2' };
+  const applied = [];
+  return {
+    applied,
+    fields: () => 'a dt method',
+    set_param(name, value) {
+      const x = Number(value);
+      if ((name === 'a' || name === 'speed') && !(value.trim() !== '' && Number.isFinite(x))) {
+        throw new Error(`${name} = ${JSON.stringify(value)}: must be a finite number`);
+      }
+      if (name === 'dt' && !(x > 0 && x <= 0.1)) throw new Error(`dt = ${JSON.stringify(value)}: must be a finite number in (0, 0.1]`);
+      if (name === 'preset' && value !== 'fig2.2') throw new Error(`preset = ${JSON.stringify(value)}: must be one of fig2.2`);
+      values[name] = value;
+      applied.push(name);
+    },
+    state_pairs: () => Object.entries(values).filter(([n, v]) => v !== '' && !(n === 'speed' && v === '2')),
+  };
+}
+
+test('a query string is read into chapter, embed flag and values', () => {
+  const s = parseQuery('?chapter=2&a=0.05&dt=0.005&method=thesis&embed=1');
+  assert.deepEqual(s, {
+    chapter: '2', embed: true, values: { a: '0.05', dt: '0.005', method: 'thesis' }, ignored: [], unknownChapter: null,
+  });
+  assert.deepEqual(parseQuery(''), { chapter: 'intro', embed: false, values: {}, ignored: [], unknownChapter: null });
+});
+
+test('an unknown chapter, a bad embed flag, a repeated or overlong value are ignored with a reason', () => {
+  const long = '9'.repeat(65);
+  const s = parseQuery(`?chapter=7&embed=yes&a=1&a=2&dt=${long}`);
+  assert.equal(s.chapter, 'intro');
+  assert.equal(s.unknownChapter, '7');
+  assert.equal(s.embed, false);
+  assert.deepEqual(s.values, { a: '1' });
+  assert.deepEqual(s.ignored.map((i) => [i.name, i.value]), [['chapter', '7'], ['embed', 'yes'], ['a', '2'], ['dt', long]]);
+  assert.match(s.ignored[0].reason, /must be one of intro, 1, 2, 3, closing/);
+  assert.match(s.ignored[2].reason, /more than once/);
+  assert.match(s.ignored[3].reason, /longer than 64 characters/);
+});
+
+test('writing and reading a state round-trips, and the link is absolute without a fragment', () => {
+  const state = { chapter: '3', embed: false, values: { a: '0.5', stiffness: 'rest-frame', x2: '-0.25' } };
+  const back = parseQuery(toQuery(state));
+  assert.deepEqual({ chapter: back.chapter, embed: back.embed, values: back.values }, state);
+  assert.equal(toQuery({ ...state, embed: true }), '?chapter=3&a=0.5&stiffness=rest-frame&x2=-0.25&embed=1');
+  assert.equal(linkTo(state, 'https://example.org/course/springs/?chapter=1#top'),
+    'https://example.org/course/springs/?chapter=3&a=0.5&stiffness=rest-frame&x2=-0.25');
+});
+
+test('restoring values applies the preset first, and reports refused and unknown settings', () => {
+  const widget = fakeWidget();
+  const ignored = restoreValues(widget, { a: '0.02', dt: '0', colour: 'red', preset: 'fig2.2', method: 'thesis' });
+  assert.deepEqual(widget.applied, ['preset', 'a', 'method']);
+  assert.deepEqual(ignored.map((i) => [i.name, i.control]), [['dt', true], ['colour', false]]);
+  assert.equal(describeIgnored(ignored[0]), 'dt = "0": must be a finite number in (0, 0.1]');
+  assert.equal(describeIgnored(ignored[1]), 'colour = "red": not a setting of this chapter (it has a, dt, method, preset, speed)');
+  assert.deepEqual(widgetState('2', widget).values, { a: '0.02', dt: '0.005', method: 'thesis', preset: 'fig2.2' });
+});
+
+test('a markup payload stays a plain string in the ignored list', () => {
+  const payload = '<img src=x onerror=alert(1)>';
+  const s = parseQuery(`?chapter=2&${new URLSearchParams({ a: payload })}`);
+  const ignored = restoreValues(fakeWidget(), s.values);
+  assert.equal(ignored.length, 1);
+  assert.equal(describeIgnored(ignored[0]), `a = ${JSON.stringify(payload)}: must be a finite number`);
+});

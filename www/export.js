@@ -1,0 +1,49 @@
+// Export of what a widget shows: the run as CSV (the columns of `springs simulate`) and each
+// plot as PNG (its canvas layers) or SVG (the same chart code, drawn by plotters' SVG backend).
+// The data comes from the widget (Rust); this file only names files and hands them over.
+
+/** Saves `blob` as a download called `name` (no network: a blob: URL, revoked afterwards). */
+export function download(blob, name) {
+  const url = URL.createObjectURL(blob);
+  const link = document.createElement("a");
+  link.href = url;
+  link.download = name;
+  link.hidden = true;
+  document.body.append(link);
+  link.click();
+  link.remove();
+  setTimeout(() => URL.revokeObjectURL(url), 10_000);
+}
+
+/** A file name for chapter `chapter`'s `what`, e.g. "relativistic-springs-ch2-position.svg". */
+export function fileName(chapter, what, ext) {
+  const part = chapter === "intro" || chapter === "closing" ? chapter : `ch${chapter}`;
+  const slug = String(what).toLowerCase().replace(/[^a-z0-9.]+/g, "-").replace(/^-+|-+$/g, "");
+  return `relativistic-springs-${part}${slug ? `-${slug}` : ""}.${ext}`;
+}
+
+/** The CSV of run `run` of `widget`. */
+export function csvBlob(widget, run) {
+  return new Blob([widget.export_csv(run)], { type: "text/csv;charset=utf-8" });
+}
+
+/** Plot `plot` of `widget` as an SVG document of the size it has on the page. */
+export function svgBlob(widget, plot, width, height) {
+  const svg = widget.export_svg(plot, Math.max(200, Math.round(width)), Math.max(150, Math.round(height)));
+  return new Blob([svg], { type: "image/svg+xml" });
+}
+
+/** The canvases of one plot, stacked (axes, then series) on white, as a PNG blob. */
+export function pngBlob(canvases) {
+  const [first] = canvases;
+  const out = document.createElement("canvas");
+  out.width = first.width;
+  out.height = first.height;
+  const ctx = out.getContext("2d");
+  ctx.fillStyle = "#ffffff";
+  ctx.fillRect(0, 0, out.width, out.height);
+  for (const canvas of canvases) ctx.drawImage(canvas, 0, 0, out.width, out.height);
+  return new Promise((resolve, reject) => {
+    out.toBlob((blob) => (blob ? resolve(blob) : reject(new Error("the plot could not be encoded as PNG"))), "image/png");
+  });
+}

@@ -1,0 +1,149 @@
+// The "Share and export" bar of a widget (Copy link, Embed, CSV), the PNG/SVG buttons under each
+// plot, and the note listing what a link asked for that was ignored. Everything from a URL is
+// shown with textContent or as a form value, never as HTML.
+import { describeIgnored, linkTo } from "./state.js";
+import { embedSnippet } from "./embed.js";
+import { csvBlob, download, fileName, pngBlob, svgBlob } from "./export.js";
+
+function el(tag, props = {}, children = []) {
+  const node = document.createElement(tag);
+  for (const [key, value] of Object.entries(props)) {
+    if (key === "text") node.textContent = value;
+    else if (key in node && typeof value !== "string") node[key] = value;
+    else node.setAttribute(key, value);
+  }
+  node.append(...children);
+  return node;
+}
+
+function say(bar, message) {
+  bar.querySelector("[data-share-status]").textContent = message;
+}
+
+/**
+ * Shows the parts of a link that were ignored, with why, at the top of `root` (a widget).
+ * `ignored` is [{ name, value, reason }]; nothing is shown when it is empty.
+ */
+export function showIgnored(root, ignored) {
+  root.querySelector(".url-note")?.remove();
+  if (!ignored.length) return;
+  const list = el("ul", {}, ignored.map((item) => el("li", { text: describeIgnored(item) })));
+  const close = el("button", { type: "button", class: "url-note-close", text: "Dismiss" });
+  const note = el("div", { class: "url-note", role: "status" }, [
+    el("p", { text: ignored.length === 1 ? "One setting in the link was ignored:" : `${ignored.length} settings in the link were ignored:` }),
+    list, close,
+  ]);
+  close.addEventListener("click", () => note.remove());
+  root.prepend(note);
+}
+
+async function copyText(text) {
+  try {
+    await navigator.clipboard.writeText(text);
+    return true;
+  } catch {
+    return false; // no clipboard (permissions, an old browser): the text is shown to copy by hand
+  }
+}
+
+/** Fills `field` (a read-only input or textarea) with `text`, copies it, and says so. */
+async function offer(bar, field, text, what) {
+  field.value = text;
+  field.hidden = false;
+  field.closest("[data-share-panel]")?.removeAttribute("hidden");
+  const copied = await copyText(text);
+  field.select();
+  say(bar, copied ? `${what} copied to the clipboard.` : `Select and copy the ${what.toLowerCase()} below.`);
+}
+
+function runPicker(widget) {
+  const labels = widget.export_run_labels();
+  if (labels.length < 2) return null;
+  return el("select", { "data-share": "run", "aria-label": "Run to export as CSV" },
+    labels.map((label, i) => el("option", { value: String(i), text: label })));
+}
+
+function buildBar(embedded) {
+  const bar = el("div", { class: "share", role: "group", "aria-label": "Share and export" });
+  if (!embedded) {
+    bar.append(
+      el("button", { type: "button", "data-share": "link", text: "Copy link" }),
+      el("button", { type: "button", "data-share": "embed", text: "Embed", "aria-expanded": "false" }),
+    );
+  } else {
+    // In an iframe: a way out to the whole page (its href is set when clicked, see below).
+    bar.append(el("a", { href: ".", target: "_blank", rel: "noopener", "data-share": "full", text: "Open the full page ↗" }));
+  }
+  bar.append(el("button", { type: "button", "data-share": "csv", text: "Download CSV" }));
+  bar.append(el("span", { class: "share-status", "data-share-status": "", role: "status" }));
+  const link = el("input", { type: "text", readOnly: true, "data-share-field": "link", "aria-label": "Link to this state", hidden: true });
+  const snippet = el("textarea", { readOnly: true, rows: 5, "data-share-field": "embed", "aria-label": "Embed snippet (HTML)" });
+  const panel = el("div", { class: "share-panel", "data-share-panel": "", hidden: true }, [
+    el("p", { text: "Paste this into your course notes (any page that allows iframes):" }), snippet,
+  ]);
+  bar.append(link, panel);
+  return bar;
+}
+
+/** Adds PNG and SVG buttons under every plot of the widget in `root`. */
+function addPlotButtons(root, widget, chapter) {
+  const names = widget.export_plot_names();
+  root.querySelectorAll(".plots figure").forEach((figure, i) => {
+    const buttons = el("span", { class: "plot-export", role: "group", "aria-label": `Export the ${names[i]} plot` }, [
+      el("button", { type: "button", "data-export": "png", "data-plot": String(i), text: "PNG" }),
+      el("button", { type: "button", "data-export": "svg", "data-plot": String(i), text: "SVG" }),
+    ]);
+    figure.append(buttons);
+  });
+  root.addEventListener("click", async (event) => {
+    const button = event.target.closest("[data-export]");
+    if (!button || !root.contains(button)) return;
+    const i = Number(button.dataset.plot);
+    const figure = button.closest("figure");
+    const canvases = [...figure.querySelectorAll("canvas")];
+    if (button.dataset.export === "png") {
+      download(await pngBlob(canvases), fileName(chapter, names[i], "png"));
+    } else {
+      const { width, height } = canvases[0].getBoundingClientRect();
+      download(svgBlob(widget, i, width, height), fileName(chapter, names[i], "svg"));
+    }
+  });
+}
+
+/**
+ * Adds the share and export controls to the widget in `root`. `current()` returns the state to
+ * link to (the page's, read from the widget); `embedded` leaves out Copy link and Embed.
+ */
+export function attachShare(root, widget, chapter, current, embedded = false) {
+  const bar = buildBar(embedded);
+  const picker = runPicker(widget);
+  if (picker) bar.querySelector('[data-share="csv"]').before(picker);
+  const controls = root.querySelector(".controls");
+  if (controls) controls.after(bar);
+  else root.append(bar);
+  addPlotButtons(root, widget, chapter);
+  bar.addEventListener("click", (event) => {
+    const action = event.target.closest("[data-share]")?.dataset.share;
+    if (action === "full") {
+      event.target.closest("a").href = linkTo({ ...current(), embed: false });
+    } else if (action === "link") {
+      offer(bar, bar.querySelector('[data-share-field="link"]'), linkTo({ ...current(), embed: false }), "Link");
+    } else if (action === "embed") {
+      const button = event.target.closest("button");
+      const panel = bar.querySelector("[data-share-panel]");
+      const open = panel.hidden;
+      panel.hidden = !open;
+      button.setAttribute("aria-expanded", String(open));
+      if (!open) return;
+      const state = { ...current(), embed: true };
+      const title = `Relativistic Springs: ${document.querySelector(`#h-${chapter}`)?.textContent ?? `chapter ${chapter}`}`;
+      const height = root.getBoundingClientRect().height + 24;
+      offer(bar, bar.querySelector('[data-share-field="embed"]'), embedSnippet(linkTo(state), height, title), "Embed snippet");
+    } else if (action === "csv") {
+      const run = picker ? Number(picker.value) : 0;
+      const labels = widget.export_run_labels();
+      download(csvBlob(widget, run), fileName(chapter, labels.length > 1 ? labels[run] : "run", "csv"));
+    }
+  });
+  return bar;
+}
