@@ -99,33 +99,41 @@ async function replaceAsync(html, pattern, fn) {
   return parts.join('');
 }
 
-/** Turns dist/index.html into the single file's text. */
-export async function singleFile(dist) {
-  let html = await readFile(join(dist, 'index.html'), 'utf8');
-  const wasmBase64 = (await readFile(join(dist, WASM))).toString('base64');
-  const hashes = [];
-  html = await replaceAsync(html, /<script\b([^>]*)\bsrc="([^"]+)"([^>]*)><\/script>/g, async (tag, pre, src, post) => {
-    if (!/type="module"/.test(pre + post)) throw new Error(`${src}: only module scripts are inlined`);
-    const code = await bundle(dist, src, wasmBase64);
-    hashes.push(createHash('sha256').update(code, 'utf8').digest('base64'));
-    return `<script type="module">${code}</script>`;
-  });
-  if (/<script\b(?![^>]*\btype="module")/.test(html) || hashes.length === 0) {
-    throw new Error('index.html has an inline or classic script, or no module script');
-  }
-  html = await replaceAsync(html, /<link\b[^>]*\brel="stylesheet"[^>]*\bhref="([^"]+)"[^>]*>/g, async (tag, href) => {
+/** Inlines the stylesheets and turns the local images (the icon) into data: URLs. */
+async function inlineAssets(dist, html) {
+  let out = await replaceAsync(html, /<link\b[^>]*\brel="stylesheet"[^>]*\bhref="([^"]+)"[^>]*>/g, async (tag, href) => {
     const css = await readFile(join(dist, href), 'utf8');
     if (/url\(|@import|<\/style/i.test(css)) throw new Error(`${href}: url(), @import or </style> cannot be inlined`);
     return `<style>\n${css}</style>`;
   });
-  html = await replaceAsync(html, /\b(src|href)="([^"]+)"/g, async (attr, name, ref) =>
+  out = await replaceAsync(out, /\b(src|href)="([^"]+)"/g, async (attr, name, ref) =>
     (isLocal(ref) && /\.(svg|png|jpg|ico)$/i.test(ref) ? `${name}="${await dataUrl(dist, ref)}"` : attr));
+  const left = [...out.matchAll(/<(?:link|img|source|iframe|script)\b[^>]*\b(?:src|href)="([^"]+)"/g)]
+    .map((m) => m[1]).filter((ref) => isLocal(ref) && !/\.m?js$/.test(ref));
+  if (left.length) throw new Error(`index.html loads files that the single file cannot carry: ${left.join(', ')}`);
+  return out;
+}
+
+/** Turns dist/index.html into the single file's text. */
+export async function singleFile(dist) {
+  const page = await readFile(join(dist, 'index.html'), 'utf8');
+  const scripts = page.match(/<script\b[^>]*>/g) ?? [];
+  if (!scripts.length || scripts.some((tag) => !/\btype="module"/.test(tag) || !/\bsrc="/.test(tag))) {
+    throw new Error('index.html must load only module scripts by src (no inline or classic script)');
+  }
+  let html = await inlineAssets(dist, page);
   const policy = /<meta http-equiv="Content-Security-Policy" content="[^"]*">/;
+  if (!policy.test(html)) throw new Error('index.html has no Content-Security-Policy meta tag to replace');
+  // Scripts last, so that nothing above rewrites text inside them.
+  const wasmBase64 = (await readFile(join(dist, WASM))).toString('base64');
+  const hashes = [];
+  html = await replaceAsync(html, /<script\b[^>]*\bsrc="([^"]+)"[^>]*><\/script>/g, async (tag, src) => {
+    const code = await bundle(dist, src, wasmBase64);
+    hashes.push(createHash('sha256').update(code, 'utf8').digest('base64'));
+    return `<script type="module">${code}</script>`;
+  });
   const meta = `<meta http-equiv="Content-Security-Policy" content="${singleFilePolicy(hashes)}">`;
-  html = policy.test(html) ? html.replace(policy, meta) : html.replace(/<meta charset="utf-8">/i, (m) => `${m}\n  ${meta}`);
-  const left = [...html.matchAll(/<(?:link|img|source|iframe)\b[^>]*\b(?:src|href)="([^"]+)"/g)].map((m) => m[1]).filter(isLocal);
-  if (left.length) throw new Error(`index.html still loads files that the single file cannot carry: ${left.join(', ')}`);
-  return html;
+  return html.replace(policy, () => meta);
 }
 
 if (process.argv[1] === fileURLToPath(import.meta.url)) {

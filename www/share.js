@@ -79,7 +79,7 @@ function buildBar(embedded) {
   const link = el("input", { type: "text", readOnly: true, "data-share-field": "link", "aria-label": "Link to this state", hidden: true });
   const snippet = el("textarea", { readOnly: true, rows: 5, "data-share-field": "embed", "aria-label": "Embed snippet (HTML)" });
   const panel = el("div", { class: "share-panel", "data-share-panel": "", hidden: true }, [
-    el("p", { text: "Paste this into your course notes (any page that allows iframes):" }), snippet,
+    el("p", { text: "Paste this into your course notes (any page that allows iframes). The script line is optional: it lets the frame take the height of the widget." }), snippet,
   ]);
   bar.append(link, panel);
   return bar;

@@ -72,7 +72,7 @@ test('each plot downloads as a PNG of its canvas and as an SVG drawn by the char
     assert.ok(text.length > 1000, `${svg.name}: ${text.length} chars`);
   }
   const position = (await downloadOf(page, '[data-widget="2"] [data-export="svg"][data-plot="0"]')).bytes.toString('utf8');
-  assert.match(position, />Position</, 'the SVG carries the plot title as the canvas shows it');
+  assert.match(position, />\s*Position\s*</, 'the SVG carries the plot title as the canvas shows it');
   assert.deepEqual(problems, []);
   await context.close();
 });

@@ -91,7 +91,7 @@ test('unknown and invalid parameters are ignored with a visible note saying whic
 });
 
 test('a markup payload in the URL appears only as text', async () => {
-  const payload = '<img src=x onerror="window.__injected=1">';
+  const payload = '<img src=x onerror=window.__injected=1>';
   const url = `${site.origin}/?chapter=1&${new URLSearchParams({ a: payload, '<b>name</b>': payload, chapterx: '<script>window.__injected=2</script>' })}`;
   const { page, problems, context } = await openPage(site.browser, url);
   await waitReady(page);

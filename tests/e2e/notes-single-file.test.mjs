@@ -2,6 +2,7 @@
 // inlined wasm, draws, logs nothing, fetches nothing, and runs under its own hash-based CSP.
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
+import { createHash } from 'node:crypto';
 import { readFile } from 'node:fs/promises';
 import { resolve } from 'node:path';
 import { pathToFileURL } from 'node:url';
@@ -13,14 +14,18 @@ let site;
 before(async () => { site = await startSite(); });
 after(async () => { await site?.close(); });
 
-test('the single file is self-contained: one inline module script, no file it would load', async () => {
+test('the single file is self-contained: one inline module script, allowed by its hash', async () => {
   const html = await readFile(FILE, 'utf8');
-  assert.equal((html.match(/<script\b/g) ?? []).length, 1, 'exactly one script');
-  assert.match(html, /<script type="module">/);
-  assert.doesNotMatch(html, /\b(?:src|href)="(?!data:|#|\?)[^"]*"/, 'every src/href is a data: URL or in-page');
-  const policy = html.match(/http-equiv="Content-Security-Policy" content="([^"]+)"/)?.[1] ?? '';
-  assert.match(policy, /script-src 'sha256-[A-Za-z0-9+/=]{44}' 'wasm-unsafe-eval';/, policy);
-  assert.doesNotMatch(policy, /script-src[^;]*'unsafe-inline'/, 'no unsafe-inline for scripts');
+  const inline = [...html.matchAll(/<script type="module">([\s\S]*?)<\/script>/g)];
+  assert.equal(inline.length, 1, 'exactly one inline module script');
+  const rest = html.replace(inline[0][0], '');
+  assert.doesNotMatch(rest, /<script\b/, 'no other script');
+  assert.doesNotMatch(rest, /\b(?:src|href)="(?!data:|#|\?)[^"]*"/, 'every src/href outside the script is a data: URL or in-page');
+  const policy = rest.match(/http-equiv="Content-Security-Policy" content="([^"]+)"/)?.[1] ?? '';
+  const hash = createHash('sha256').update(inline[0][1], 'utf8').digest('base64');
+  assert.ok(policy.includes(`script-src 'sha256-${hash}' 'wasm-unsafe-eval';`), policy);
+  assert.doesNotMatch(policy, /'unsafe-inline'[^;]*;.*style|script-src[^;]*'unsafe-inline'/, 'no unsafe-inline for scripts');
+  assert.match(policy, /^default-src 'none';/);
 });
 
 test('opened from file:// it starts the wasm, draws every canvas, and logs no error', async () => {
