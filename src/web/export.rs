@@ -4,11 +4,19 @@
 //! The text-making parts name no browser API and are tested natively; the `Widget` methods the
 //! page's export buttons call exist only on wasm32.
 
-use std::fmt::Write;
-
 use crate::charts::{reduce_to_columns, to_svg, ChartError, Figure};
-use crate::cli::csv::sample_columns;
 use crate::trace::{Column, Trace};
+
+#[cfg(not(target_arch = "wasm32"))]
+use crate::cli::csv;
+/// The CLI is not compiled for wasm32, but its CSV module is plain std code: the page includes the
+/// same file, so an exported run and `springs simulate` share one column list and number format.
+#[cfg(target_arch = "wasm32")]
+#[path = "../cli/csv.rs"]
+#[allow(dead_code)] // the page needs the header and row writers, not the CLI's sample writer
+mod csv;
+
+use csv::sample_columns;
 
 use super::chapter::PlotKind;
 use super::figures::build;
@@ -21,21 +29,17 @@ const SVG_COLUMNS_PER_PX: u32 = 2;
 /// number in Rust's shortest round-trip form (parsing it gives back the exact `f64`).
 pub fn trace_csv(trace: &Trace, columns: &[Column]) -> String {
     let names: Vec<&str> = columns.iter().map(|c| c.as_str()).collect();
-    let mut out = String::with_capacity(32 + trace.len() * columns.len() * 22);
-    out.push_str(&names.join(","));
-    out.push('\n');
+    let mut out: Vec<u8> = Vec::with_capacity(32 + trace.len() * columns.len() * 22);
     let data: Vec<&[f64]> = columns.iter().map(|&c| trace.column(c)).collect();
-    for row in 0..trace.len() {
-        for (i, column) in data.iter().enumerate() {
-            if i > 0 {
-                out.push(',');
-            }
-            // Writing to a String cannot fail.
-            let _ = write!(out, "{:?}", column[row]);
-        }
-        out.push('\n');
+    let mut row = Vec::with_capacity(columns.len());
+    // Writing to a Vec cannot fail, and the CSV writer writes only ASCII.
+    let _ = csv::write_header(&mut out, &names);
+    for i in 0..trace.len() {
+        row.clear();
+        row.extend(data.iter().map(|column| column[i]));
+        let _ = csv::write_row(&mut out, &row);
     }
-    out
+    String::from_utf8(out).unwrap_or_default()
 }
 
 /// The CSV of one run: the columns `springs simulate` writes for its model.
