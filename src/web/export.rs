@@ -68,7 +68,9 @@ pub fn plot_slug(kind: PlotKind) -> &'static str {
 fn reduce_for_print(fig: &mut Figure, width: u32) {
     let xs = fig.series.iter().flat_map(|s| s.points.iter()).map(|p| p.0);
     let finite = xs.filter(|x| x.is_finite());
-    let (lo, hi) = finite.fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), x| (lo.min(x), hi.max(x)));
+    let (lo, hi) = finite.fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), x| {
+        (lo.min(x), hi.max(x))
+    });
     let range = fig.x_range.unwrap_or((lo, hi));
     let columns = width.saturating_mul(SVG_COLUMNS_PER_PX);
     for s in &mut fig.series {
@@ -77,7 +79,13 @@ fn reduce_for_print(fig: &mut Figure, width: u32) {
 }
 
 /// The plot `kind` of `runs` at cursor `tau` as an SVG document of `width` × `height` px.
-pub fn plot_svg(kind: PlotKind, runs: &[Run], tau: f64, width: u32, height: u32) -> Result<String, ChartError> {
+pub fn plot_svg(
+    kind: PlotKind,
+    runs: &[Run],
+    tau: f64,
+    width: u32,
+    height: u32,
+) -> Result<String, ChartError> {
     let mut fig = build(kind, runs, tau);
     reduce_for_print(&mut fig, width);
     to_svg(&fig, width, height)
@@ -108,20 +116,30 @@ mod wasm {
         /// Plot `plot` (in page order) as an SVG document of `width` × `height` px, at the cursor.
         pub fn export_svg(&self, plot: usize, width: u32, height: u32) -> Result<String, JsValue> {
             let kinds = self.export_plot_kinds();
-            let kind = *kinds
-                .get(plot)
-                .ok_or_else(|| js_error(format!("plot {plot}: this widget has {} plots", kinds.len())))?;
-            plot_svg(kind, self.export_runs(), self.tau(), width, height).map_err(|e| js_error(e.to_string()))
+            let kind = *kinds.get(plot).ok_or_else(|| {
+                js_error(format!(
+                    "plot {plot}: this widget has {} plots",
+                    kinds.len()
+                ))
+            })?;
+            plot_svg(kind, self.export_runs(), self.tau(), width, height)
+                .map_err(|e| js_error(e.to_string()))
         }
 
         /// The plots' short names (for file names), in page order.
         pub fn export_plot_names(&self) -> Vec<String> {
-            self.export_plot_kinds().iter().map(|&k| plot_slug(k).to_string()).collect()
+            self.export_plot_kinds()
+                .iter()
+                .map(|&k| plot_slug(k).to_string())
+                .collect()
         }
 
         /// The runs' legend labels, main run first.
         pub fn export_run_labels(&self) -> Vec<String> {
-            self.export_runs().iter().map(|r| r.spec.label.clone()).collect()
+            self.export_runs()
+                .iter()
+                .map(|r| r.spec.label.clone())
+                .collect()
         }
     }
 }
@@ -158,10 +176,16 @@ mod tests {
             .split(',')
             .map(|f| f.parse().expect("a number"))
             .collect();
-        let expected: Vec<f64> = [Column::Tau, Column::X1, Column::V1, Column::P1, Column::Energy]
-            .iter()
-            .map(|&c| trace.column(c)[10])
-            .collect();
+        let expected: Vec<f64> = [
+            Column::Tau,
+            Column::X1,
+            Column::V1,
+            Column::P1,
+            Column::Energy,
+        ]
+        .iter()
+        .map(|&c| trace.column(c)[10])
+        .collect();
         assert_eq!(last, expected, "numbers round-trip exactly");
     }
 
@@ -169,15 +193,21 @@ mod tests {
     fn two_mass_csv_adds_the_second_mass_and_retarded_times() {
         let trace = recorded(Model::Delayed, 3);
         let text = trace_csv(&trace, sample_columns(true));
-        assert_eq!(text.lines().next(), Some("tau,x1,v1,p1,energy,x2,v2,p2,r1,r2"));
+        assert_eq!(
+            text.lines().next(),
+            Some("tau,x1,v1,p1,energy,x2,v2,p2,r1,r2")
+        );
         assert!(text.lines().skip(1).all(|l| l.split(',').count() == 10));
     }
 
     #[test]
     fn print_reduction_keeps_a_long_series_small_and_its_extremes() {
         use crate::charts::{Series, SeriesStyle};
-        let points: Vec<(f64, f64)> = (0..100_000).map(|i| (i as f64 * 1e-3, (i as f64 * 1e-3).sin())).collect();
-        let mut fig = Figure::new("t", "x", "y").with_series(Series::new("s", points, SeriesStyle::solid(0)));
+        let points: Vec<(f64, f64)> = (0..100_000)
+            .map(|i| (i as f64 * 1e-3, (i as f64 * 1e-3).sin()))
+            .collect();
+        let mut fig =
+            Figure::new("t", "x", "y").with_series(Series::new("s", points, SeriesStyle::solid(0)));
         reduce_for_print(&mut fig, 400);
         let kept = &fig.series[0].points;
         assert!(kept.len() <= 4 * 800 + 16, "{} points kept", kept.len());
