@@ -66,10 +66,11 @@ function runPicker(widget) {
 function buildBar(embedded) {
   const bar = el("div", { class: "share", role: "group", "aria-label": "Share and export" });
   if (!embedded) {
-    bar.append(
-      el("button", { type: "button", "data-share": "link", text: "Copy link" }),
-      el("button", { type: "button", "data-share": "embed", text: "Embed", "aria-expanded": "false" }),
-    );
+    bar.append(el("button", { type: "button", "data-share": "link", text: "Copy link" }));
+    // An iframe needs a hosted page: a file opened from disk cannot be embedded elsewhere.
+    if (window.location.protocol !== "file:") {
+      bar.append(el("button", { type: "button", "data-share": "embed", text: "Embed", "aria-expanded": "false" }));
+    }
   } else {
     // In an iframe: a way out to the whole page (its href is set when clicked, see below).
     bar.append(el("a", { href: ".", target: "_blank", rel: "noopener", "data-share": "full", text: "Open the full page ↗" }));

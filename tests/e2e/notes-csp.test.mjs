@@ -21,8 +21,10 @@ test('the server sends the policy and index.html carries the same one in a meta 
 });
 
 test('no served page has an inline script, an inline handler or a javascript: URL', async () => {
-  for (const file of ['dist/index.html']) {
+  const pages = ['dist/index.html', 'dist/www/embed-demo.html'];
+  for (const file of pages) {
     const html = await readFile(file, 'utf8');
+    assert.equal(html.match(/http-equiv="Content-Security-Policy" content="([^"]+)"/)?.[1], POLICY, `${file} carries the policy`);
     for (const tag of html.match(/<script\b[^>]*>/g) ?? []) assert.match(tag, /\bsrc="/, `${file}: ${tag}`);
     assert.doesNotMatch(html, /\son[a-z]+=|javascript:/i, file);
   }
