@@ -51,3 +51,18 @@ test('opened from file:// it starts the wasm, draws every canvas, and logs no er
   assert.deepEqual(problems.filter((p) => !violations.includes(p)), [], 'no other console error or warning');
   await context.close();
 });
+
+test('from file:// a link to a state restores it, and another chapter runs too', async () => {
+  const { page, problems, context } = await openPage(site.browser, `${fileUrl}?chapter=1&a=0.5&dt=0.005`, { origin: fileUrl });
+  await waitReady(page);
+  assert.equal(await page.inputValue('[data-widget="1"] [data-param="a"]'), '0.5');
+  assert.equal(await page.inputValue('[data-widget="1"] [data-param="dt"]'), '0.005');
+  await page.click('[data-nav="3"]');
+  await page.waitForTimeout(500);
+  assert.match(page.url(), /\?chapter=3/);
+  const canvases = await canvasReport(page);
+  assert.ok(canvases.length >= 3 && canvases.every((c) => c.drawn), JSON.stringify(canvases));
+  assert.equal(await page.$('[data-widget="1"] [data-share="embed"]'), null, 'no Embed button on a file');
+  assert.deepEqual(problems, []);
+  await context.close();
+});
