@@ -1,9 +1,8 @@
 //! Relativistic Springs: a physics core for the relativistic and delayed harmonic oscillator
 //! (after D. P. Clark, *Relativistic Springs*, Reed College 2011), with a WebAssembly page on top.
 //!
-//! The core modules name no web API and run natively; the `web` module exists only on wasm32.
+//! The core modules name no web API and run natively; the browser half of `web` exists only on wasm32.
 
-#[cfg(target_arch = "wasm32")]
 pub mod web;
 
 pub mod analysis;
@@ -15,8 +14,10 @@ pub mod error;
 /// The thesis's figures recomputed and written as CSV and SVG (native only: it writes files).
 #[cfg(not(target_arch = "wasm32"))]
 pub mod figures;
+pub mod history;
 pub mod models;
 pub mod params;
+pub mod retarded;
 pub mod simulation;
 pub mod steppers;
 pub mod trace;
