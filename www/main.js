@@ -1,12 +1,16 @@
 // Bootstrapping: load the wasm module, show one chapter at a time, drive the active widget from
 // requestAnimationFrame, keep the URL in step with the state, and map the keyboard.
 import init, { Widget } from "../pkg/relativistic_springs.js";
-import { CHAPTERS, parseQuery, toQuery, widgetState } from "./state.js";
+import { CHAPTERS, parseQuery, restoreValues, toQuery, widgetState } from "./state.js";
+import { startEmbed } from "./embed.js";
+import { attachShare, showIgnored } from "./share.js";
 import { applyValue, refreshControls, syncPlayButton, wireControls } from "./controls.js";
 
 const widgets = new Map();          // chapter -> { widget, root }; each keeps its state while hidden
 let active = null;                  // chapter shown now
 let resumeOnVisible = false;
+let embedded = false;               // ?embed=1: one widget, no navigation (see embed.js)
+let linkIgnored = [];               // what the opening link asked for that the page ignored
 const reducedMotion = window.matchMedia("(prefers-reduced-motion: reduce)").matches;
 
 function reportFailure(error) {
@@ -34,11 +38,11 @@ function ensureWidget(chapter, values) {
   }
   const entry = { widget, root };
   widgets.set(chapter, entry);
-  const order = ["preset", ...Object.keys(values).filter((name) => name !== "preset")];
-  for (const name of order) {
-    if (name in values) applyValue(root, widget, name, values[name]);
-  }
+  const ignored = [...linkIgnored.splice(0), ...restoreValues(widget, values)];
+  for (const item of ignored) if (item.control) applyValue(root, widget, item.name, item.value); // shows why beside it
   wireControls(root, widget, () => updateUrl("replace"));
+  attachShare(root, widget, chapter, () => widgetState(chapter, widget, embedded), embedded);
+  showIgnored(root, ignored);
   if (!reducedMotion) widget.set_playing(true);
   syncPlayButton(root, widget);
   return entry;
@@ -47,7 +51,7 @@ function ensureWidget(chapter, values) {
 function updateUrl(mode) {
   if (!active) return;
   const entry = widgets.get(active);
-  const query = toQuery(entry ? widgetState(active, entry.widget) : { chapter: active, values: {} });
+  const query = toQuery(entry ? widgetState(active, entry.widget, embedded) : { chapter: active, embed: embedded, values: {} });
   if (query === window.location.search) return;
   if (mode === "push") history.pushState(null, "", query);
   else history.replaceState(null, "", query);
@@ -122,6 +126,9 @@ async function main() {
   window.addEventListener("error", (event) => reportFailure(event.error || event.message));
   await init();
   const state = parseQuery(window.location.search);
+  embedded = state.embed;
+  linkIgnored = state.ignored;
+  if (embedded) startEmbed(state.chapter);
   showChapter(state.chapter, state.values, "replace");
   document.querySelector("nav").addEventListener("click", (event) => {
     const link = event.target.closest("[data-nav]");

@@ -6,6 +6,7 @@
 
 pub mod chapter;
 pub mod clock;
+pub mod export;
 pub mod figures;
 mod figures_analysis;
 pub mod readout;

@@ -231,6 +231,16 @@ impl Widget {
 }
 
 impl Widget {
+    /// The runs, main one first, for export (`export.rs`).
+    pub(super) fn export_runs(&self) -> &[super::runner::Run] {
+        self.runner.runs()
+    }
+
+    /// The plots' kinds in page order, for export (`export.rs`).
+    pub(super) fn export_plot_kinds(&self) -> &'static [super::chapter::PlotKind] {
+        self.settings.chapter.plots()
+    }
+
     /// Replaces the runs with fresh ones for `settings`; on error nothing changes.
     fn restart(&mut self, settings: Settings) -> Result<(), SpringsError> {
         let mut runner = Runner::new(settings.runs(), settings.steps)?;

@@ -13,18 +13,18 @@ const W = (id) => `[data-widget="${id}"]`;
 const value = (page, id, name) => page.inputValue(`${W(id)} [data-param="${name}"]`);
 
 test('a link restores its chapter and settings, and the controls show them', async () => {
-  const { page, problems, context } = await openPage(site.browser, `${site.origin}/?chapter=2&a=0.05&dt=0.004&method=thesis&x2=-0.03`);
+  const { page, problems, context } = await openPage(site.browser, `${site.origin}/?chapter=2&a=0.03&dt=0.004&method=thesis&x2=-0.02`);
   await waitReady(page);
   assert.equal(await page.isVisible('[data-chapter="2"]'), true);
   assert.equal(await page.isVisible('[data-chapter="intro"]'), false);
   assert.equal(await page.getAttribute('[data-nav="2"]', 'aria-current'), 'page');
   assert.deepEqual(
     [await value(page, '2', 'a'), await value(page, '2', 'dt'), await value(page, '2', 'method'), await value(page, '2', 'x2')],
-    ['0.05', '0.004', 'thesis', '-0.03'],
+    ['0.03', '0.004', 'thesis', '-0.02'],
   );
   assert.equal(await page.$(`${W('2')} .url-note`), null, 'nothing was ignored');
   const query = new URL(page.url()).searchParams;
-  assert.deepEqual([query.get('chapter'), query.get('a'), query.get('dt'), query.get('method')], ['2', '0.05', '0.004', 'thesis']);
+  assert.deepEqual([query.get('chapter'), query.get('a'), query.get('dt'), query.get('method')], ['2', '0.03', '0.004', 'thesis']);
   assert.deepEqual(problems, []);
   await context.close();
 });
@@ -72,7 +72,7 @@ test('unknown and invalid parameters are ignored with a visible note saying whic
   const note = `${W('2')} .url-note`;
   assert.equal(await page.isVisible(note), true, 'the note is shown');
   const items = await page.$$eval(`${note} li`, (lis) => lis.map((li) => li.textContent));
-  const about = (name) => items.find((t) => t.startsWith(`${name} =`));
+  const about = (name) => items.find((t) => t.startsWith(`${name} =`) && !t.includes('more than once'));
   assert.match(about('a') ?? '', /abc.*number/, items.join('\n'));
   assert.match(about('dt') ?? '', /dt = .*0/, items.join('\n'));
   assert.match(about('colour') ?? '', /not a setting of this chapter/);

@@ -29,7 +29,7 @@ test('the single file is self-contained: one inline module script, allowed by it
 });
 
 test('opened from file:// it starts the wasm, draws every canvas, and logs no error', async () => {
-  const { page, problems, context } = await openPage(site.browser, fileUrl, { origin: fileUrl });
+  const { page, problems, context } = await openPage(site.browser, fileUrl, { origin: 'file://' });
   const requests = [];
   page.on('request', (r) => requests.push(r.url()));
   await waitReady(page);
@@ -53,7 +53,7 @@ test('opened from file:// it starts the wasm, draws every canvas, and logs no er
 });
 
 test('from file:// a link to a state restores it, and another chapter runs too', async () => {
-  const { page, problems, context } = await openPage(site.browser, `${fileUrl}?chapter=1&a=0.5&dt=0.005`, { origin: fileUrl });
+  const { page, problems, context } = await openPage(site.browser, `${fileUrl}?chapter=1&a=0.5&dt=0.005`, { origin: 'file://' });
   await waitReady(page);
   assert.equal(await page.inputValue('[data-widget="1"] [data-param="a"]'), '0.5');
   assert.equal(await page.inputValue('[data-widget="1"] [data-param="dt"]'), '0.005');
