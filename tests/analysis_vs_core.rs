@@ -2,9 +2,14 @@
 //! The analysis functions applied to real runs of the core, against the exact results.
 
 use relativistic_springs::analysis::crossings::{
-    periods, turning_points, zero_crossings_with_velocity,
+    envelope, periods, turning_points, zero_crossings_with_velocity,
 };
-use relativistic_springs::analysis::exact::{relativistic_period, rest_frame_lab_period};
+use relativistic_springs::analysis::exact::{
+    coupled_period, relativistic_period, rest_frame_lab_period, two_mass_relativistic_period,
+};
+use relativistic_springs::analysis::growth::{growth_amplitude, max_envelope_deviation};
+use relativistic_springs::analysis::prediction::adiabatic_prediction;
+use relativistic_springs::analysis::spectrum::spectrum;
 use relativistic_springs::{Method, Model, Params, Simulation, Stiffness};
 
 /// Columns of a one-mass relativistic run: tau, x, v, p and proper time s.
@@ -94,5 +99,97 @@ fn rest_frame_mass_is_isochronous_in_proper_time() {
         let err = worst_period_error(&periods(&c), 2.0 * std::f64::consts::PI);
         println!("a = {a}: worst relative proper-time period error {err:.2e}");
         assert!(err < 1e-10, "a = {a}: proper {err:e}");
+    }
+}
+
+/// tau, x1 and v1 of a symmetric two-mass release, the accurate method.
+fn two_mass(model: Model, stiffness: Stiffness, a: f64, dt: f64, tau_end: f64) -> [Vec<f64>; 3] {
+    let params = Params {
+        model,
+        stiffness,
+        a,
+        dt,
+        ..Params::default()
+    };
+    let mut sim = Simulation::new(&params).expect("valid parameters");
+    let [mut tau, mut x, mut v] = [vec![], vec![], vec![]];
+    while sim.tau() <= tau_end {
+        let now = sim.sample();
+        tau.push(now.tau);
+        x.push(now.x1);
+        v.push(now.v1);
+        sim.step().expect("step");
+    }
+    [tau, x, v]
+}
+
+#[test]
+fn delayed_envelope_follows_the_growth_law() {
+    // a = 0.01 up to tau = 150 (A grows to 0.027): within 0.5%, as physics.md states.
+    let [tau, x, v] = two_mass(Model::Delayed, Stiffness::Plain, 0.01, 0.005, 150.0);
+    let env = envelope(&tau, &x, &v);
+    let dev = max_envelope_deviation(0.01, &env, 150.0);
+    let last = env.last().copied().unwrap_or_default();
+    println!("delayed a = 0.01: max envelope deviation {dev:.2e}, last {last:?}");
+    assert!(env.len() > 60 && last.1 > 2.5 * 0.01);
+    assert!(dev < 2e-3, "deviation {dev}");
+    assert!((last.1 - growth_amplitude(0.01, last.0)).abs() < 2e-3 * last.1);
+}
+
+#[test]
+fn delayed_spectrum_peaks_at_the_coupled_frequency() {
+    // a = 0.001 over tau = 175 (39 cycles): the delay shifts the frequency only at second
+    // order in the amplitude, so the peak is sqrt(2) / (2 pi) to the spectrum's accuracy.
+    let dt = 0.005;
+    let [_, x, _] = two_mass(Model::Delayed, Stiffness::Plain, 0.001, dt, 175.0);
+    let peak = spectrum(&x, dt).peak();
+    let want = 1.0 / coupled_period();
+    println!("delayed a = 0.001: spectrum peak {peak:.7} (sqrt 2 / 2 pi = {want:.7})");
+    assert!(((peak - want) / want).abs() < 2e-5, "peak {peak}");
+}
+
+#[test]
+fn adiabatic_law_tracks_the_combined_model_while_small() {
+    for stiffness in [Stiffness::Plain, Stiffness::RestFrame] {
+        let [tau, x, v] = two_mass(Model::Combined, stiffness, 0.02, 0.005, 80.0);
+        let env = envelope(&tau, &x, &v);
+        let times: Vec<f64> = env.iter().map(|e| e.0).collect();
+        let predicted = adiabatic_prediction(0.02, stiffness, &times).unwrap_or_default();
+        assert_eq!(predicted.len(), env.len());
+        let (mut worst, mut worst_law): (f64, f64) = (0.0, 0.0);
+        for (p, (t, measured)) in predicted.iter().zip(&env).filter(|(_, e)| e.1 < 0.05) {
+            worst = worst.max((p.amplitude / measured - 1.0).abs());
+            worst_law = worst_law.max((growth_amplitude(0.02, *t) / measured - 1.0).abs());
+        }
+        println!(
+            "combined {stiffness:?} a = 0.02, A < 0.05: worst |prediction / measured - 1|: \
+             adiabatic {worst:.2e}, Newtonian growth law {worst_law:.2e}"
+        );
+        let grew = env.iter().any(|e| e.1 > 0.045);
+        assert!(grew, "the run should grow past A = 0.045");
+        assert!(worst < 5e-3, "{stiffness:?}: {worst}");
+        // The relativistic slowing the adiabatic law includes shows up as a closer match.
+        assert!(worst < worst_law, "{stiffness:?}: {worst} vs {worst_law}");
+    }
+}
+
+#[test]
+fn thesis_release_periods_lie_between_t2_and_the_adiabatic_prediction() {
+    // a = 0.5 (the thesis's chapter 3 release): the period grows beyond T2(a), but more
+    // slowly than either prediction (the adiabatic law is first order in the delay).
+    let [tau, x, v] = two_mass(Model::Combined, Stiffness::Plain, 0.5, 0.002, 30.0);
+    let measured = periods(&zero_crossings_with_velocity(&tau, &x, &v));
+    let mids: Vec<f64> = measured.iter().map(|p| p.0).collect();
+    let predicted = adiabatic_prediction(0.5, Stiffness::Plain, &mids).unwrap_or_default();
+    assert!(measured.len() >= 3);
+    for ((t, m), p) in measured.iter().zip(&predicted) {
+        println!(
+            "a = 0.5, tau {t:.3}: measured period {m:.5}, adiabatic {:.5}",
+            p.period
+        );
+        assert!(
+            *m > two_mass_relativistic_period(0.5) && *m < p.period,
+            "tau {t}"
+        );
     }
 }

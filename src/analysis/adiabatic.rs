@@ -14,11 +14,12 @@
 //! delay, and the amplitude nearly constant over one period. Both hold for A << 1, where
 //! the law reduces to the growth law 4 A^2 / (3 pi) of [`super::growth`]. Its O(A^2)
 //! relativistic corrections (rate = law (1 - 33 A^2 / 40)) are of the same order as the
-//! second-order delay terms it drops, so it is only a first-order law: against an
-//! independent RK4 + Hermite-history integration of the symmetric combined model it was
-//! within 0.1% of the envelope while A < 0.03, 1% while A < 0.08, 4% at A = 0.13, and it
-//! overshoots badly once A ~ 0.3 (at large A its rate tends to 1/2, where the measured
-//! envelope grows by about 0.17 per unit tau). Read large-A output as an extrapolation.
+//! second-order delay terms it drops, so it is only a first-order law. Against the
+//! combined model (release a = 0.02, accurate run; `tests/analysis_vs_core.rs`) it is
+//! within 0.1% of the envelope while A < 0.03, 0.35% at A = 0.05 (the Newtonian growth law:
+//! 0.46%), 1.3% at A = 0.08, 4% at A = 0.13, and it overshoots badly once A ~ 0.3: at large
+//! A its rate tends to 1/2 while the measured envelope grows by about 0.17 per unit tau.
+//! Read large-A output as an extrapolation.
 //!
 //! Rest-frame stiffness (kappa = 1/gamma, Clark 2011, section 3.4): without delay
 //! H = p^2/2 + x^2 is conserved (the proper-time circle), and with the delayed force its
