@@ -65,7 +65,11 @@ fn peak_abs(run: &Run) -> f64 {
 
 /// The measured envelope of the accurate run against the growth law at its last turning point.
 fn envelope_note(run: &Run, a: f64) -> Option<String> {
-    let env = envelope(run.col(Column::Tau), run.col(Column::X1), run.col(Column::V1));
+    let env = envelope(
+        run.col(Column::Tau),
+        run.col(Column::X1),
+        run.col(Column::V1),
+    );
     let until = run.light_speed_at().unwrap_or(f64::INFINITY);
     let &(t, amp) = env.iter().rev().find(|(t, _)| *t < until)?;
     let law = growth_amplitude(a, t);
@@ -85,12 +89,28 @@ pub fn trajectories(a: f64) -> Built {
         "Fig. 2.2 ({}) — delayed force, a = {a}, dt = {DT}, {STEPS} steps",
         letter(a)
     );
-    let mut fig = Figure::new(title, "tau (units of sqrt(m/k))", "position (units of c sqrt(m/k))")
-        .with_x_range(0.0, tau_end);
+    let mut fig = Figure::new(
+        title,
+        "tau (units of sqrt(m/k))",
+        "position (units of c sqrt(m/k))",
+    )
+    .with_x_range(0.0, tau_end);
     let cap = 1.25 * peak_abs(&thesis).max(peak_abs(&accurate));
-    fig.series.push(Series::new("x1 (thesis Verlet)", thesis.xy(Column::Tau, Column::X1), SeriesStyle::solid(0).with_width(1.0)));
-    fig.series.push(Series::new("x2 (thesis Verlet)", thesis.xy(Column::Tau, Column::X2), SeriesStyle::solid(6).with_width(1.0)));
-    fig.series.push(Series::new("x1 (accurate RK4)", accurate.xy(Column::Tau, Column::X1), SeriesStyle::dashed(1).with_width(1.0)));
+    fig.series.push(Series::new(
+        "x1 (thesis Verlet)",
+        thesis.xy(Column::Tau, Column::X1),
+        SeriesStyle::solid(0).with_width(1.0),
+    ));
+    fig.series.push(Series::new(
+        "x2 (thesis Verlet)",
+        thesis.xy(Column::Tau, Column::X2),
+        SeriesStyle::solid(6).with_width(1.0),
+    ));
+    fig.series.push(Series::new(
+        "x1 (accurate RK4)",
+        accurate.xy(Column::Tau, Column::X1),
+        SeriesStyle::dashed(1).with_width(1.0),
+    ));
     fig.series.push(Series::new(
         "growth law ±a/(1 - 4 a tau/(3 pi))",
         growth_envelope(a, tau_end, cap),
@@ -111,13 +131,26 @@ pub fn trajectories(a: f64) -> Built {
         accurate.ending("Accurate run"),
         format!(
             "Largest |x1(thesis) - x1(accurate)| {} = {diff:.2e} (the amplitude is {:.3e}).",
-            if until.is_finite() { format!("before light speed (tau < {until:.2})") } else { "over the run".into() },
+            if until.is_finite() {
+                format!("before light speed (tau < {until:.2})")
+            } else {
+                "over the run".into()
+            },
             peak_abs(&accurate)
         ),
-        format!("The growth law blows up at tau* = 3 pi/(4a) = {:.2}.", 3.0 * PI / (4.0 * a)),
+        format!(
+            "The growth law blows up at tau* = 3 pi/(4a) = {:.2}.",
+            3.0 * PI / (4.0 * a)
+        ),
     ];
     notes.extend(envelope_note(&accurate, a));
-    Ok((vec![Panel { suffix: "", figure: fig }], notes))
+    Ok((
+        vec![Panel {
+            suffix: "",
+            figure: fig,
+        }],
+        notes,
+    ))
 }
 
 /// Figure 2.3: normalised power spectra of x1 of the three thesis runs, with the no-delay
@@ -140,7 +173,12 @@ pub fn spectra() -> Built {
             let s = spectrum(run.col(Column::X1), DT);
             peaks.push(format!("{} {:.5}", method_label(&run.params), s.peak()));
             if method == Method::Thesis {
-                let top = s.power.iter().copied().filter(|p| p.is_finite()).fold(0.0, f64::max);
+                let top = s
+                    .power
+                    .iter()
+                    .copied()
+                    .filter(|p| p.is_finite())
+                    .fold(0.0, f64::max);
                 let points = s
                     .freq
                     .iter()
@@ -148,7 +186,11 @@ pub fn spectra() -> Built {
                     .filter(|(f, _)| **f <= 0.6)
                     .map(|(&f, &p)| (f, if top > 0.0 { p / top } else { p }))
                     .collect();
-                fig.series.push(Series::new(format!("({}) a = {a}", letter(a)), points, SeriesStyle::solid(i)));
+                fig.series.push(Series::new(
+                    format!("({}) a = {a}", letter(a)),
+                    points,
+                    SeriesStyle::solid(i),
+                ));
             }
         }
         notes.push(format!(
@@ -157,5 +199,11 @@ pub fn spectra() -> Built {
             peaks.join(", ")
         ));
     }
-    Ok((vec![Panel { suffix: "", figure: fig }], notes))
+    Ok((
+        vec![Panel {
+            suffix: "",
+            figure: fig,
+        }],
+        notes,
+    ))
 }

@@ -3,14 +3,15 @@
 //!
 //! - [`catalogue`]: which figures exist, with the thesis's parameters and errata.
 //! - [`runs`]: recording a run into a trace (bounded, but sized to keep every row asked for).
-//! - [`chapter1`], [`chapter2`], [`chapter3`]: one builder per figure.
+//! - [`chapter1`], [`chapter2`], [`chapter3`], [`predictions`]: one builder per figure.
 //! - [`output`]: CSV, SVG and the index page.
 
 pub mod catalogue;
 pub mod chapter1;
-// pub mod chapter2;
-// pub mod chapter3;
+pub mod chapter2;
+pub mod chapter3;
 pub mod output;
+pub mod predictions;
 pub mod runs;
 
 use crate::charts::Figure;
@@ -63,20 +64,21 @@ pub struct Rendered {
 
 /// The builder of the figure with thesis number `id`.
 fn builder(id: &str) -> Option<fn() -> chapter1::Built> {
-    Some(match id {
+    let make: fn() -> chapter1::Built = match id {
         "1.1" => chapter1::positions_and_velocities,
         "1.2" => chapter1::period_against_amplitude,
-        // "2.2a" => || chapter2::trajectories(0.001),
-        // "2.2b" => || chapter2::trajectories(0.01),
-        // "2.2c" => || chapter2::trajectories(0.05),
-        // "2.3" => chapter2::spectra,
-        // "3.1" => chapter3::prediction,
-        // "3.2" => chapter3::combined_trajectories,
-        // "3.3" => chapter3::prediction_against_measured,
-        // "3.4" => chapter3::stiffness_periods,
-        // "3.5" => chapter3::stiffness_trajectories,
+        "2.2a" => || chapter2::trajectories(chapter2::AMPLITUDES[0]),
+        "2.2b" => || chapter2::trajectories(chapter2::AMPLITUDES[1]),
+        "2.2c" => || chapter2::trajectories(chapter2::AMPLITUDES[2]),
+        "2.3" => chapter2::spectra,
+        "3.1" => predictions::prediction,
+        "3.2" => chapter3::combined_trajectories,
+        "3.3" => predictions::prediction_against_measured,
+        "3.4" => chapter3::stiffness_periods,
+        "3.5" => chapter3::stiffness_trajectories,
         _ => return None,
-    })
+    };
+    Some(make)
 }
 
 /// Recomputes one figure (`None`: this build has no builder for it yet).

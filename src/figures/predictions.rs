@@ -1,0 +1,222 @@
+//! Chapter 3's period predictions: figure 3.1 (the thesis's recipe: the delayed model's
+//! amplitude growth fed into the two-mass period law T2) and figure 3.3 (predictions against
+//! the period measured from the combined run of figure 3.2).
+
+use super::chapter1::Built;
+use super::chapter2;
+use super::chapter3::{self, adiabatic_points, combined_run, measured_periods, period_series};
+use super::runs::{record, release};
+use super::{FigureError, Panel};
+use crate::analysis::crossings::envelope;
+use crate::analysis::exact::two_mass_relativistic_period;
+use crate::analysis::growth::blow_up_time;
+use crate::analysis::prediction::{
+    adiabatic_growth, period_from_envelope, thesis_period_prediction,
+};
+use crate::charts::{Figure, Marker, Series, SeriesStyle};
+use crate::params::{Method, Model, Stiffness};
+use crate::trace::Column;
+
+const PERIOD_LABEL: &str = "period T (units of sqrt(m/k))";
+
+/// `n + 1` evenly spaced times on [0, end].
+fn times(end: f64, n: usize) -> Vec<f64> {
+    (0..=n).map(|i| end * i as f64 / n as f64).collect()
+}
+
+/// The thesis's prediction T2(A(tau)) with the growth law, as chart points.
+fn thesis_points(a: f64, tau_end: f64) -> Result<Vec<(f64, f64)>, FigureError> {
+    let points = thesis_period_prediction(a, Stiffness::Plain, &times(tau_end, 600))
+        .map_err(|e| FigureError::Run(e.to_string()))?;
+    Ok(points.iter().map(|p| (p.tau, p.period)).collect())
+}
+
+/// Panel (a = 0.01, the run of figure 2.2 b): the recipe with the growth law, with the
+/// envelope measured from the thesis-Verlet run, and the adiabatic prediction.
+fn chapter2_panel() -> Result<(Panel, String), FigureError> {
+    let a = chapter2::AMPLITUDES[1];
+    let tau_end = chapter2::DT * chapter2::STEPS as f64;
+    let p = release(
+        Model::Delayed,
+        Stiffness::Plain,
+        a,
+        chapter2::DT,
+        Method::Thesis,
+    );
+    let run = record(&p, chapter2::STEPS, 1)?;
+    let env = envelope(
+        run.col(Column::Tau),
+        run.col(Column::X1),
+        run.col(Column::V1),
+    );
+    let measured: Vec<(f64, f64)> = period_from_envelope(&env, Stiffness::Plain)
+        .iter()
+        .map(|q| (q.tau, q.period))
+        .collect();
+    let adiabatic = adiabatic_growth(a, Stiffness::Plain, tau_end, 0.25)
+        .map_err(|e| FigureError::Run(e.to_string()))?;
+    let mut fig = Figure::new(
+        "Fig. 3.1 — predicted period growth from the a = 0.01 delayed run (Fig. 2.2 b)",
+        chapter3::TAU_LABEL,
+        PERIOD_LABEL,
+    )
+    .with_x_range(0.0, tau_end)
+    .with_hline(two_mass_relativistic_period(0.0), "2 pi/sqrt(2), no delay");
+    let style = SeriesStyle::dashed(3);
+    fig.series.push(Series::new(
+        "T2(A), A from the growth law",
+        thesis_points(a, tau_end)?,
+        style,
+    ));
+    let style = SeriesStyle::markers(0, Marker::Circle);
+    fig.series.push(Series::new(
+        "T2(A), A from the run's envelope",
+        measured,
+        style,
+    ));
+    let points = adiabatic.iter().map(|q| (q.tau, q.period)).collect();
+    let style = SeriesStyle::solid(2).with_width(1.5);
+    fig.series.push(Series::new(
+        "adiabatic prediction (combined model)",
+        points,
+        style,
+    ));
+    let note = format!(
+        "Panel a0_01: a = {a}, tau up to {tau_end}; the envelope is that of the thesis-Verlet \
+         delayed run of figure 2.2 (b) ({} turning points); the growth law blows up at \
+         tau* = {:.1}.",
+        env.len(),
+        blow_up_time(a)
+    );
+    Ok((
+        Panel {
+            suffix: "a0_01",
+            figure: fig,
+        },
+        note,
+    ))
+}
+
+/// Panel (a = 0.5, the release of figure 3.2): the growth-law recipe until its blow-up and the
+/// adiabatic prediction over the whole run.
+fn combined_panel() -> Result<(Panel, String), FigureError> {
+    let (a, tau_end) = (chapter3::A, chapter3::DT * chapter3::STEPS as f64);
+    let mut fig = Figure::new(
+        "Fig. 3.1 — predicted period growth for the combined release a = 0.5 (Fig. 3.2)",
+        chapter3::TAU_LABEL,
+        PERIOD_LABEL,
+    )
+    .with_x_range(0.0, tau_end)
+    .with_vline(blow_up_time(a), "growth law blows up");
+    let style = SeriesStyle::dashed(3);
+    fig.series.push(Series::new(
+        "T2(A), A from the growth law",
+        thesis_points(a, tau_end)?,
+        style,
+    ));
+    let style = SeriesStyle::solid(2).with_width(1.5);
+    fig.series.push(Series::new(
+        "adiabatic prediction",
+        adiabatic_points(Stiffness::Plain)?,
+        style,
+    ));
+    let note = format!(
+        "Panel a0_5: a = {a}; the thesis's recipe with the growth law only reaches \
+         tau* = 3 pi/(4a) = {:.3}, a single period, so the adiabatic prediction (which keeps \
+         relativistic momentum in the averaging) is drawn over the whole run.",
+        blow_up_time(a)
+    );
+    Ok((
+        Panel {
+            suffix: "a0_5",
+            figure: fig,
+        },
+        note,
+    ))
+}
+
+/// Figure 3.1: the predicted period growth, in two panels.
+pub fn prediction() -> Built {
+    let (small, small_note) = chapter2_panel()?;
+    let (combined, combined_note) = combined_panel()?;
+    Ok((vec![small, combined], vec![small_note, combined_note]))
+}
+
+/// Figure 3.3: the predictions of figure 3.1 (a = 0.5) against the periods measured from the
+/// combined run (momentum Verlet and accurate).
+pub fn prediction_against_measured() -> Built {
+    let thesis = combined_run(Stiffness::Plain, Method::Thesis)?;
+    let accurate = combined_run(Stiffness::Plain, Method::Accurate)?;
+    let (a, tau_end) = (chapter3::A, chapter3::DT * chapter3::STEPS as f64);
+    let mut fig = Figure::new(
+        "Fig. 3.3 — period growth: predictions against the combined model, a = 0.5",
+        chapter3::TAU_LABEL,
+        "period T = 2 x half-period (units of sqrt(m/k))",
+    )
+    .with_x_range(0.0, tau_end);
+    let style = SeriesStyle::dashed(3);
+    fig.series.push(Series::new(
+        "thesis prediction T2(A(tau))",
+        thesis_points(a, tau_end)?,
+        style,
+    ));
+    let adiabatic = adiabatic_points(Stiffness::Plain)?;
+    let style = SeriesStyle::solid(2).with_width(1.0);
+    fig.series.push(Series::new(
+        "adiabatic prediction",
+        adiabatic.clone(),
+        style,
+    ));
+    let (pt, pa) = (measured_periods(&thesis), measured_periods(&accurate));
+    let mut notes = vec![format!(
+        "Measured: {} half-periods (momentum Verlet), {} (accurate).",
+        pt.len(),
+        pa.len()
+    )];
+    if let Some(&(t, measured)) = pa.last() {
+        let predicted = interpolate(&adiabatic, t);
+        notes.push(format!(
+            "At tau = {t:.2}: accurate run {measured:.5}, adiabatic prediction {predicted:.5} \
+             (relative difference {:.1e}).",
+            (predicted - measured).abs() / measured
+        ));
+    }
+    fig.series
+        .push(period_series("measured (momentum Verlet)", pt, 0, false));
+    fig.series
+        .push(period_series("measured (accurate RK4)", pa, 1, true));
+    Ok((
+        vec![Panel {
+            suffix: "",
+            figure: fig,
+        }],
+        notes,
+    ))
+}
+
+/// Linear interpolation in points sorted by x (NaN outside).
+fn interpolate(points: &[(f64, f64)], x: f64) -> f64 {
+    points
+        .windows(2)
+        .find(|w| w[0].0 <= x && x <= w[1].0)
+        .map_or(f64::NAN, |w| {
+            let (x0, y0, x1, y1) = (w[0].0, w[0].1, w[1].0, w[1].1);
+            if x1 > x0 {
+                y0 + (y1 - y0) * (x - x0) / (x1 - x0)
+            } else {
+                y0
+            }
+        })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn interpolation_is_linear_and_nan_outside() {
+        let p = [(0.0, 1.0), (2.0, 3.0)];
+        assert_eq!(interpolate(&p, 1.0), 2.0);
+        assert!(interpolate(&p, 3.0).is_nan());
+    }
+}
