@@ -7,8 +7,8 @@
 use super::chapter1::Built;
 use super::runs::{max_difference, record, release, Run};
 use super::{FigureError, Panel};
+use crate::analysis::adiabatic::adiabatic_growth;
 use crate::analysis::crossings::{half_periods, zero_crossings_with_velocity};
-use crate::analysis::prediction::adiabatic_growth;
 use crate::charts::{Figure, Marker, Series, SeriesStyle};
 use crate::params::{Method, Model, Stiffness};
 use crate::trace::Column;

@@ -7,12 +7,11 @@ use super::chapter2;
 use super::chapter3::{self, adiabatic_points, combined_run, measured_periods, period_series};
 use super::runs::{record, release};
 use super::{FigureError, Panel};
+use crate::analysis::adiabatic::adiabatic_growth;
 use crate::analysis::crossings::envelope;
 use crate::analysis::exact::two_mass_relativistic_period;
 use crate::analysis::growth::blow_up_time;
-use crate::analysis::prediction::{
-    adiabatic_growth, period_from_envelope, thesis_period_prediction,
-};
+use crate::analysis::prediction::{describe, period_from_envelope, thesis_period_prediction};
 use crate::charts::{Figure, Marker, Series, SeriesStyle};
 use crate::params::{Method, Model, Stiffness};
 use crate::trace::Column;
@@ -26,9 +25,13 @@ fn times(end: f64, n: usize) -> Vec<f64> {
 
 /// The thesis's prediction T2(A(tau)) with the growth law, as chart points.
 fn thesis_points(a: f64, tau_end: f64) -> Result<Vec<(f64, f64)>, FigureError> {
-    let points = thesis_period_prediction(a, Stiffness::Plain, &times(tau_end, 600))
-        .map_err(|e| FigureError::Run(e.to_string()))?;
-    Ok(points.iter().map(|p| (p.tau, p.period)).collect())
+    let points = thesis_period_prediction(a, &times(tau_end, 600));
+    if points.is_empty() {
+        return Err(FigureError::Run(format!(
+            "no thesis prediction for a = {a}"
+        )));
+    }
+    Ok(points)
 }
 
 /// Panel (a = 0.01, the run of figure 2.2 b): the recipe with the growth law, with the
@@ -168,11 +171,14 @@ pub fn prediction_against_measured() -> Built {
         style,
     ));
     let (pt, pa) = (measured_periods(&thesis), measured_periods(&accurate));
-    let mut notes = vec![format!(
-        "Measured: {} half-periods (momentum Verlet), {} (accurate).",
-        pt.len(),
-        pa.len()
-    )];
+    let mut notes = vec![
+        describe(a),
+        format!(
+            "Measured: {} half-periods (momentum Verlet), {} (accurate).",
+            pt.len(),
+            pa.len()
+        ),
+    ];
     if let Some(&(t, measured)) = pa.last() {
         let predicted = interpolate(&adiabatic, t);
         notes.push(format!(
