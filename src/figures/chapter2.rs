@@ -8,7 +8,7 @@ use super::chapter1::Built;
 use super::runs::{max_difference, method_label, record, release, Run};
 use super::{FigureError, Panel};
 use crate::analysis::crossings::envelope;
-use crate::analysis::growth::growth_amplitude;
+use crate::analysis::growth::{growth_amplitude, light_speed_time};
 use crate::analysis::spectrum::spectrum;
 use crate::charts::{Figure, Series, SeriesStyle};
 use crate::params::{Method, Model, Stiffness};
@@ -70,12 +70,17 @@ fn envelope_note(run: &Run, a: f64) -> Option<String> {
         run.col(Column::X1),
         run.col(Column::V1),
     );
-    let until = run.light_speed_at().unwrap_or(f64::INFINITY);
+    // Below light speed and well before the law's own blow-up (where it is meaningless).
+    let until = run
+        .light_speed_at()
+        .unwrap_or(f64::INFINITY)
+        .min(light_speed_time(a));
     let &(t, amp) = env.iter().rev().find(|(t, _)| *t < until)?;
     let law = growth_amplitude(a, t);
     Some(format!(
-        "Growth law against the accurate run's envelope at its last turning point below light \
-         speed, tau = {t:.2}: law {law:.6}, measured {amp:.6} (relative difference {:.2e}).",
+        "Growth law against the accurate run's envelope at its last turning point before light \
+         speed (in the run and in the law), tau = {t:.2}: law {law:.6}, measured {amp:.6} \
+         (relative difference {:.2e}).",
         (law - amp).abs() / amp
     ))
 }

@@ -171,6 +171,8 @@ pub fn prediction_against_measured() -> Built {
         style,
     ));
     let (pt, pa) = (measured_periods(&thesis), measured_periods(&accurate));
+    // Scale to the measurements; the predictions run off the top where they fail.
+    fig.y_range = Some((0.0, 1.6 * top(&pt).max(top(&pa))));
     let mut notes = vec![
         describe(a),
         format!(
@@ -198,6 +200,15 @@ pub fn prediction_against_measured() -> Built {
         }],
         notes,
     ))
+}
+
+/// Largest finite y of a series (0 if none).
+fn top(points: &[(f64, f64)]) -> f64 {
+    points
+        .iter()
+        .map(|p| p.1)
+        .filter(|y| y.is_finite())
+        .fold(0.0, f64::max)
 }
 
 /// Linear interpolation in points sorted by x (NaN outside).
