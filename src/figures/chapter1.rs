@@ -39,47 +39,47 @@ pub fn measured_period(run: &Run) -> f64 {
     p.iter().map(|(_, t)| t).sum::<f64>() / p.len() as f64
 }
 
+/// One amplitude's note: the measured periods of both runs against the exact T1(a).
+fn period_note(a: f64, thesis: &Run, accurate: &Run) -> String {
+    let t1 = exact::relativistic_period(a);
+    let (pt, pa) = (measured_period(thesis), measured_period(accurate));
+    format!(
+        "a = {a}: exact T1 = {t1:.9}; measured period {pt:.9} ({}, rel. error {:.1e}) and \
+         {pa:.9} ({}, rel. error {:.1e}), dt = {DT}.",
+        method_label(&thesis.params),
+        (pt - t1).abs() / t1,
+        method_label(&accurate.params),
+        (pa - t1).abs() / t1
+    )
+}
+
 /// Figure 1.1: x(tau) and v(tau) for the three amplitudes, thesis method (adaptive), with the
 /// accurate (leapfrog) runs' periods compared in the notes.
 pub fn positions_and_velocities() -> Built {
-    let tau = 30.0;
-    let mut x_fig = Figure::new(
-        "Fig. 1.1 — relativistic oscillator, position (a = 0.3, 1, 1.7)",
-        "tau (units of sqrt(m/k))",
-        "x (units of c sqrt(m/k))",
-    );
-    let mut v_fig = Figure::new(
-        "Fig. 1.1 — relativistic oscillator, velocity (a = 0.3, 1, 1.7)",
-        "tau (units of sqrt(m/k))",
-        "v / c",
-    )
-    .with_hline(1.0, "light speed")
-    .with_hline(-1.0, "");
+    let tau_label = "tau (units of sqrt(m/k))";
+    let title =
+        |what: &str| format!("Fig. 1.1 — relativistic oscillator, {what} (a = 0.3, 1, 1.7)");
+    let mut x_fig = Figure::new(title("position"), tau_label, "x (units of c sqrt(m/k))");
+    let mut v_fig = Figure::new(title("velocity"), tau_label, "v / c")
+        .with_hline(1.0, "light speed")
+        .with_hline(-1.0, "");
     let mut notes = Vec::new();
     for (i, &a) in AMPLITUDES_1_1.iter().enumerate() {
-        let thesis = relativistic_run(a, Method::Thesis, tau)?;
-        let accurate = relativistic_run(a, Method::Accurate, tau)?;
+        let thesis = relativistic_run(a, Method::Thesis, 30.0)?;
+        let accurate = relativistic_run(a, Method::Accurate, 30.0)?;
         let label = format!("a = {a}");
+        let style = SeriesStyle::solid(i);
         x_fig.series.push(Series::new(
             &label,
             thesis.xy(Column::Tau, Column::X1),
-            SeriesStyle::solid(i),
+            style,
         ));
         v_fig.series.push(Series::new(
             &label,
             thesis.xy(Column::Tau, Column::V1),
-            SeriesStyle::solid(i),
+            style,
         ));
-        let t1 = exact::relativistic_period(a);
-        let (pt, pa) = (measured_period(&thesis), measured_period(&accurate));
-        notes.push(format!(
-            "a = {a}: exact T1 = {t1:.9}; measured period {pt:.9} ({}, rel. error {:.1e}) and \
-             {pa:.9} ({}, rel. error {:.1e}), dt = {DT}.",
-            method_label(&thesis.params),
-            (pt - t1).abs() / t1,
-            method_label(&accurate.params),
-            (pa - t1).abs() / t1
-        ));
+        notes.push(period_note(a, &thesis, &accurate));
     }
     let panels = vec![
         Panel {
@@ -104,6 +104,61 @@ fn curve(lo: f64, hi: f64, n: usize, f: impl Fn(f64) -> f64) -> Vec<(f64, f64)> 
         .collect()
 }
 
+/// The analytic curves of figure 1.2 up to amplitude `a_max`.
+fn period_laws(a_max: f64) -> Vec<Series> {
+    vec![
+        Series::new(
+            "exact T1(a)",
+            curve(0.0, a_max, 251, exact::relativistic_period),
+            SeriesStyle::solid(0),
+        ),
+        Series::new(
+            "small a: 2 pi (1 + 3a^2/16)",
+            curve(0.0, 2.0, 101, exact::relativistic_period_small),
+            SeriesStyle::dashed(1),
+        ),
+        Series::new(
+            "large a: 4a + 4/a",
+            curve(1.0, a_max, 201, exact::relativistic_period_large),
+            SeriesStyle::dashed(2),
+        ),
+        Series::new(
+            "photon between mirrors: 4a",
+            curve(0.0, a_max, 2, |a| 4.0 * a),
+            SeriesStyle::dashed(3).with_width(1.0),
+        ),
+    ]
+}
+
+/// Periods measured with `method` at a = 0.25, 0.5, ..., 5 (3 periods each), and a note with
+/// the largest relative error against T1.
+fn measured_points(method: Method, style: SeriesStyle) -> Result<(Series, String), FigureError> {
+    let mut points = Vec::new();
+    let mut worst: f64 = 0.0;
+    for k in 1..=20 {
+        let a = 0.25 * k as f64;
+        let t1 = exact::relativistic_period(a);
+        let t = measured_period(&relativistic_run(a, method, 3.2 * t1)?);
+        worst = worst.max((t - t1).abs() / t1);
+        points.push((a, t));
+    }
+    let name = method_label(&release(
+        Model::Relativistic,
+        Stiffness::Plain,
+        1.0,
+        DT,
+        method,
+    ));
+    let note = format!(
+        "Measured points ({name}, dt = {DT}, a = 0.25 ... 5): largest relative error against \
+         T1 {worst:.1e}."
+    );
+    Ok((
+        Series::new(format!("measured ({name})"), points, style),
+        note,
+    ))
+}
+
 /// Figure 1.2: the period against the amplitude: exact T1, its limits, the classical period,
 /// and periods measured from runs of the thesis method and of the accurate one.
 pub fn period_against_amplitude() -> Built {
@@ -116,56 +171,18 @@ pub fn period_against_amplitude() -> Built {
     .with_x_range(0.0, a_max)
     .with_y_range(0.0, 25.0)
     .with_hline(exact::classical_period(), "classical 2 pi");
-    fig.series.push(Series::new(
-        "exact T1(a)",
-        curve(0.0, a_max, 251, exact::relativistic_period),
-        SeriesStyle::solid(0),
-    ));
-    fig.series.push(Series::new(
-        "small a: 2 pi (1 + 3a^2/16)",
-        curve(0.0, 2.0, 101, exact::relativistic_period_small),
-        SeriesStyle::dashed(1),
-    ));
-    fig.series.push(Series::new(
-        "large a: 4a + 4/a",
-        curve(1.0, a_max, 201, exact::relativistic_period_large),
-        SeriesStyle::dashed(2),
-    ));
-    fig.series.push(Series::new(
-        "photon between mirrors: 4a",
-        curve(0.0, a_max, 2, |a| 4.0 * a),
-        SeriesStyle::dashed(3).with_width(1.0),
-    ));
+    fig.series = period_laws(a_max);
     let mut notes = Vec::new();
-    for (colour, method, marker) in [
-        (4, Method::Thesis, Marker::Circle),
-        (5, Method::Accurate, Marker::Cross),
+    for (method, style) in [
+        (
+            Method::Thesis,
+            SeriesStyle::markers(4, Marker::Circle).with_width(1.0),
+        ),
+        (Method::Accurate, SeriesStyle::markers(5, Marker::Cross)),
     ] {
-        let mut points = Vec::new();
-        let mut worst: f64 = 0.0;
-        for k in 1..=20 {
-            let a = 0.25 * k as f64;
-            let t1 = exact::relativistic_period(a);
-            let run = relativistic_run(a, method, 3.2 * t1)?;
-            let t = measured_period(&run);
-            worst = worst.max((t - t1).abs() / t1);
-            points.push((a, t));
-        }
-        let name = method_label(&release(
-            Model::Relativistic,
-            Stiffness::Plain,
-            1.0,
-            DT,
-            method,
-        ));
-        notes.push(format!(
-            "Measured points ({name}, dt = {DT}, a = 0.25 ... 5): largest relative error against T1 {worst:.1e}."
-        ));
-        fig.series.push(Series::new(
-            format!("measured ({name})"),
-            points,
-            SeriesStyle::markers(colour, marker),
-        ));
+        let (series, note) = measured_points(method, style)?;
+        fig.series.push(series);
+        notes.push(note);
     }
     Ok((
         vec![Panel {

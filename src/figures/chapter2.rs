@@ -9,7 +9,7 @@ use super::runs::{max_difference, method_label, record, release, Run};
 use super::{FigureError, Panel};
 use crate::analysis::crossings::envelope;
 use crate::analysis::growth::{growth_amplitude, light_speed_time};
-use crate::analysis::spectrum::spectrum;
+use crate::analysis::spectrum::{spectrum, Spectrum};
 use crate::charts::{Figure, Series, SeriesStyle};
 use crate::params::{Method, Model, Stiffness};
 use crate::trace::Column;
@@ -85,6 +85,66 @@ fn envelope_note(run: &Run, a: f64) -> Option<String> {
     ))
 }
 
+/// The series of a figure 2.2 panel: both masses of the thesis run, the accurate x1, and the
+/// growth law drawn while it stays within the data's scale.
+fn trajectory_series(thesis: &Run, accurate: &Run, a: f64, tau_end: f64) -> Vec<Series> {
+    let cap = 1.25 * peak_abs(thesis).max(peak_abs(accurate));
+    let thin = |s: SeriesStyle| s.with_width(1.0);
+    vec![
+        Series::new(
+            "x1 (thesis Verlet)",
+            thesis.xy(Column::Tau, Column::X1),
+            thin(SeriesStyle::solid(0)),
+        ),
+        Series::new(
+            "x2 (thesis Verlet)",
+            thesis.xy(Column::Tau, Column::X2),
+            thin(SeriesStyle::solid(6)),
+        ),
+        Series::new(
+            "x1 (accurate RK4)",
+            accurate.xy(Column::Tau, Column::X1),
+            thin(SeriesStyle::dashed(1)),
+        ),
+        Series::new(
+            "growth law ±a/(1 - 4 a tau/(3 pi))",
+            growth_envelope(a, tau_end, cap),
+            SeriesStyle::solid(3).with_width(1.5),
+        ),
+    ]
+}
+
+/// The notes of a figure 2.2 panel: how each run ended, how far they differ while both are
+/// below light speed, and the growth law against the accurate envelope.
+fn comparison_notes(thesis: &Run, accurate: &Run, a: f64) -> Vec<String> {
+    let until = thesis
+        .light_speed_at()
+        .into_iter()
+        .chain(accurate.light_speed_at())
+        .fold(f64::INFINITY, f64::min);
+    let tau = accurate.col(Column::Tau);
+    let diff = max_difference(tau, thesis.col(Column::X1), accurate.col(Column::X1), until);
+    let span = if until.is_finite() {
+        format!("before light speed (tau < {until:.2})")
+    } else {
+        "over the run".into()
+    };
+    let mut notes = vec![
+        thesis.ending("Thesis run"),
+        accurate.ending("Accurate run"),
+        format!(
+            "Largest |x1(thesis) - x1(accurate)| {span} = {diff:.2e} (the amplitude is {:.3e}).",
+            peak_abs(accurate)
+        ),
+        format!(
+            "The growth law blows up at tau* = 3 pi/(4a) = {:.2}.",
+            3.0 * PI / (4.0 * a)
+        ),
+    ];
+    notes.extend(envelope_note(accurate, a));
+    notes
+}
+
 /// Figure 2.2 (a), (b) or (c): the delayed model released symmetrically from `a`.
 pub fn trajectories(a: f64) -> Built {
     let thesis = delayed_run(a, Method::Thesis, EVERY)?;
@@ -100,55 +160,14 @@ pub fn trajectories(a: f64) -> Built {
         "position (units of c sqrt(m/k))",
     )
     .with_x_range(0.0, tau_end);
-    let cap = 1.25 * peak_abs(&thesis).max(peak_abs(&accurate));
-    fig.series.push(Series::new(
-        "x1 (thesis Verlet)",
-        thesis.xy(Column::Tau, Column::X1),
-        SeriesStyle::solid(0).with_width(1.0),
-    ));
-    fig.series.push(Series::new(
-        "x2 (thesis Verlet)",
-        thesis.xy(Column::Tau, Column::X2),
-        SeriesStyle::solid(6).with_width(1.0),
-    ));
-    fig.series.push(Series::new(
-        "x1 (accurate RK4)",
-        accurate.xy(Column::Tau, Column::X1),
-        SeriesStyle::dashed(1).with_width(1.0),
-    ));
-    fig.series.push(Series::new(
-        "growth law ±a/(1 - 4 a tau/(3 pi))",
-        growth_envelope(a, tau_end, cap),
-        SeriesStyle::solid(3).with_width(1.5),
-    ));
+    fig.series = trajectory_series(&thesis, &accurate, a, tau_end);
     if let Some(t) = thesis.light_speed_at() {
         fig.vlines.push((t, "light speed (thesis run)".into()));
     }
-    let tau = accurate.col(Column::Tau);
-    let until = thesis
-        .light_speed_at()
-        .into_iter()
-        .chain(accurate.light_speed_at())
-        .fold(f64::INFINITY, f64::min);
-    let diff = max_difference(tau, thesis.col(Column::X1), accurate.col(Column::X1), until);
-    let mut notes = vec![
-        thesis.ending("Thesis run"),
-        accurate.ending("Accurate run"),
-        format!(
-            "Largest |x1(thesis) - x1(accurate)| {} = {diff:.2e} (the amplitude is {:.3e}).",
-            if until.is_finite() {
-                format!("before light speed (tau < {until:.2})")
-            } else {
-                "over the run".into()
-            },
-            peak_abs(&accurate)
-        ),
-        format!(
-            "The growth law blows up at tau* = 3 pi/(4a) = {:.2}.",
-            3.0 * PI / (4.0 * a)
-        ),
-    ];
-    notes.extend(envelope_note(&accurate, a));
+    if let Some(t) = accurate.light_speed_at() {
+        fig.vlines.push((t, "light speed (accurate run)".into()));
+    }
+    let notes = comparison_notes(&thesis, &accurate, a);
     Ok((
         vec![Panel {
             suffix: "",
@@ -156,6 +175,23 @@ pub fn trajectories(a: f64) -> Built {
         }],
         notes,
     ))
+}
+
+/// The spectrum up to `f_max`, its power divided by its largest finite value.
+fn normalised(s: &Spectrum, f_max: f64) -> Vec<(f64, f64)> {
+    let top = s
+        .power
+        .iter()
+        .copied()
+        .filter(|p| p.is_finite())
+        .fold(0.0, f64::max);
+    let scale = if top > 0.0 { 1.0 / top } else { 1.0 };
+    s.freq
+        .iter()
+        .zip(&s.power)
+        .filter(|(f, _)| **f <= f_max)
+        .map(|(&f, &p)| (f, p * scale))
+        .collect()
 }
 
 /// Figure 2.3: normalised power spectra of x1 of the three thesis runs, with the no-delay
@@ -176,26 +212,17 @@ pub fn spectra() -> Built {
         for method in [Method::Thesis, Method::Accurate] {
             let run = delayed_run(a, method, 1)?;
             let s = spectrum(run.col(Column::X1), DT);
-            peaks.push(format!("{} {:.5}", method_label(&run.params), s.peak()));
+            let window = run.col(Column::Tau).last().copied().unwrap_or(0.0);
+            peaks.push(format!(
+                "{} {:.5} (tau 0 to {window:.1})",
+                method_label(&run.params),
+                s.peak()
+            ));
             if method == Method::Thesis {
-                let top = s
-                    .power
-                    .iter()
-                    .copied()
-                    .filter(|p| p.is_finite())
-                    .fold(0.0, f64::max);
-                let points = s
-                    .freq
-                    .iter()
-                    .zip(&s.power)
-                    .filter(|(f, _)| **f <= 0.6)
-                    .map(|(&f, &p)| (f, if top > 0.0 { p / top } else { p }))
-                    .collect();
-                fig.series.push(Series::new(
-                    format!("({}) a = {a}", letter(a)),
-                    points,
-                    SeriesStyle::solid(i),
-                ));
+                let label = format!("({}) a = {a}", letter(a));
+                let points = normalised(&s, 0.6);
+                fig.series
+                    .push(Series::new(label, points, SeriesStyle::solid(i)));
             }
         }
         notes.push(format!(

@@ -34,11 +34,9 @@ fn thesis_points(a: f64, tau_end: f64) -> Result<Vec<(f64, f64)>, FigureError> {
     Ok(points)
 }
 
-/// Panel (a = 0.01, the run of figure 2.2 b): the recipe with the growth law, with the
-/// envelope measured from the thesis-Verlet run, and the adiabatic prediction.
-fn chapter2_panel() -> Result<(Panel, String), FigureError> {
-    let a = chapter2::AMPLITUDES[1];
-    let tau_end = chapter2::DT * chapter2::STEPS as f64;
+/// The thesis's recipe on a measured envelope: turning points of the thesis-Verlet delayed
+/// run released at `a` (those below light speed), put into T2. Returns (tau, T2) points.
+fn envelope_recipe(a: f64) -> Result<Vec<(f64, f64)>, FigureError> {
     let p = release(
         Model::Delayed,
         Stiffness::Plain,
@@ -47,15 +45,28 @@ fn chapter2_panel() -> Result<(Panel, String), FigureError> {
         Method::Thesis,
     );
     let run = record(&p, chapter2::STEPS, 1)?;
-    let env = envelope(
+    let until = run.light_speed_at().unwrap_or(f64::INFINITY);
+    let (tau, x, v) = (
         run.col(Column::Tau),
         run.col(Column::X1),
         run.col(Column::V1),
     );
-    let measured: Vec<(f64, f64)> = period_from_envelope(&env, Stiffness::Plain)
+    let env: Vec<(f64, f64)> = envelope(tau, x, v)
+        .into_iter()
+        .filter(|(t, _)| *t < until)
+        .collect();
+    Ok(period_from_envelope(&env, Stiffness::Plain)
         .iter()
         .map(|q| (q.tau, q.period))
-        .collect();
+        .collect())
+}
+
+/// Panel (a = 0.01, the run of figure 2.2 b): the recipe with the growth law, with the
+/// envelope measured from the thesis-Verlet run, and the adiabatic prediction.
+fn chapter2_panel() -> Result<(Panel, String), FigureError> {
+    let a = chapter2::AMPLITUDES[1];
+    let tau_end = chapter2::DT * chapter2::STEPS as f64;
+    let measured = envelope_recipe(a)?;
     let adiabatic = adiabatic_growth(a, Stiffness::Plain, tau_end, 0.25)
         .map_err(|e| FigureError::Run(e.to_string()))?;
     let mut fig = Figure::new(
@@ -65,13 +76,14 @@ fn chapter2_panel() -> Result<(Panel, String), FigureError> {
     )
     .with_x_range(0.0, tau_end)
     .with_hline(two_mass_relativistic_period(0.0), "2 pi/sqrt(2), no delay");
-    let style = SeriesStyle::dashed(3);
+    let law = thesis_points(a, tau_end)?;
     fig.series.push(Series::new(
         "T2(A), A from the growth law",
-        thesis_points(a, tau_end)?,
-        style,
+        law,
+        SeriesStyle::dashed(3),
     ));
     let style = SeriesStyle::markers(0, Marker::Circle);
+    let turning_points = measured.len();
     fig.series.push(Series::new(
         "T2(A), A from the run's envelope",
         measured,
@@ -86,9 +98,8 @@ fn chapter2_panel() -> Result<(Panel, String), FigureError> {
     ));
     let note = format!(
         "Panel a0_01: a = {a}, tau up to {tau_end}; the envelope is that of the thesis-Verlet \
-         delayed run of figure 2.2 (b) ({} turning points); the growth law blows up at \
-         tau* = {:.1}.",
-        env.len(),
+         delayed run of figure 2.2 (b) ({turning_points} turning points below light speed); \
+         the growth law blows up at tau* = {:.1}.",
         blow_up_time(a)
     );
     Ok((
@@ -145,6 +156,34 @@ pub fn prediction() -> Built {
     Ok((vec![small, combined], vec![small_note, combined_note]))
 }
 
+/// Notes of figure 3.3: the predictions in words and the last measured period against the
+/// adiabatic prediction.
+fn measured_notes(
+    a: f64,
+    pt: &[(f64, f64)],
+    pa: &[(f64, f64)],
+    adiabatic: &[(f64, f64)],
+) -> Vec<String> {
+    let mut notes = vec![
+        describe(a),
+        format!(
+            "Measured: {} period estimates (momentum Verlet), {} (accurate).",
+            pt.len(),
+            pa.len()
+        ),
+    ];
+    if let Some(&(t, measured)) = pa.last() {
+        let predicted = interpolate(adiabatic, t);
+        notes.push(format!(
+            "At tau = {t:.2}: accurate run {measured:.5}, adiabatic prediction {predicted:.5} \
+             (relative difference {:.1e}; the first-order averaging assumes the delay small \
+             against the period, which fails as the amplitude grows).",
+            (predicted - measured).abs() / measured
+        ));
+    }
+    notes
+}
+
 /// Figure 3.3: the predictions of figure 3.1 (a = 0.5) against the periods measured from the
 /// combined run (momentum Verlet and accurate).
 pub fn prediction_against_measured() -> Built {
@@ -173,22 +212,7 @@ pub fn prediction_against_measured() -> Built {
     let (pt, pa) = (measured_periods(&thesis), measured_periods(&accurate));
     // Scale to the measurements; the predictions run off the top where they fail.
     fig.y_range = Some((0.0, 1.6 * top(&pt).max(top(&pa))));
-    let mut notes = vec![
-        describe(a),
-        format!(
-            "Measured: {} half-periods (momentum Verlet), {} (accurate).",
-            pt.len(),
-            pa.len()
-        ),
-    ];
-    if let Some(&(t, measured)) = pa.last() {
-        let predicted = interpolate(&adiabatic, t);
-        notes.push(format!(
-            "At tau = {t:.2}: accurate run {measured:.5}, adiabatic prediction {predicted:.5} \
-             (relative difference {:.1e}).",
-            (predicted - measured).abs() / measured
-        ));
-    }
+    let notes = measured_notes(a, &pt, &pa, &adiabatic);
     fig.series
         .push(period_series("measured (momentum Verlet)", pt, 0, false));
     fig.series
