@@ -183,39 +183,41 @@ fn peak_rss_kb() -> Option<u64> {
     line.split_whitespace().nth(1)?.parse().ok()
 }
 
-/// Peak RSS before a run and after each tenfold of its steps, up to `total`.
+/// Peak RSS before a run and after 10^6 and 10^7 steps (or `total`), with the largest |x1|
+/// and the retarded lag tau - r1 at the end: the history a two-mass run must keep spans the lag.
 fn print_memory_row(name: &str, p: &Params, total: u64) {
     let Ok(mut sim) = Simulation::new(p) else {
-        println!("| {name} | invalid parameters | | | |");
+        println!("| {name} | invalid parameters | | | | |");
         return;
     };
     let before = peak_rss_kb().unwrap_or(0);
-    let mut done = 0;
-    let mut marks = Vec::new();
-    let mut target = 1_000_000.min(total);
+    let (mut done, mut max_x, mut marks) = (0, 0.0f64, Vec::new());
     while done < total {
-        if let Err(e) = sim.advance(target - done) {
+        let chunk = 100_000.min(total - done);
+        if let Err(e) = sim.advance(chunk) {
             marks.push(format!("stopped at {done} steps: {e}"));
             break;
         }
-        done = target;
-        marks.push(format!("{}", peak_rss_kb().unwrap_or(0)));
-        target = (target * 10).min(total);
+        done += chunk;
+        max_x = max_x.max(sim.sample().x1.abs());
+        if done == 1_000_000 || done == total {
+            marks.push(format!("{}", peak_rss_kb().unwrap_or(0)));
+        }
     }
     let s = sim.sample();
     println!(
-        "| {name} | {before} | {} | {:.3e} | {:.4} |",
+        "| {name} | {before} | {} | {:.3e} | {max_x:.4} | {:.4} |",
         marks.join(" → "),
         s.tau,
-        s.x1.abs().max(s.x2.abs())
+        s.tau - s.r1
     );
 }
 
 fn print_memory(quick: bool) {
     let total = if quick { 1_000_000 } else { 10_000_000 };
     println!("## Peak memory (VmHWM, kB) over {total} steps\n");
-    println!("| run | before | after 10^6 → 10^7 steps | tau at end | abs(x) at end |");
-    println!("|---|---|---|---|---|");
+    println!("| run | before | after 10^6 → 10^7 steps | tau at end | max abs(x1) | lag tau - r1 at end |");
+    println!("|---|---|---|---|---|---|");
     let run = |model, stiffness, method, a, dt| Params {
         model,
         stiffness,
@@ -238,6 +240,16 @@ fn print_memory(quick: bool) {
     print_memory_row(
         "delayed, thesis, a = 1e-4, dt = 0.001",
         &run(Model::Delayed, plain, Method::Thesis, 1e-4, 0.001),
+        total,
+    );
+    print_memory_row(
+        "combined, accurate, a = 1e-4, dt = 0.001",
+        &run(Model::Combined, plain, Method::Accurate, 1e-4, 0.001),
+        total,
+    );
+    print_memory_row(
+        "combined, thesis, a = 1e-4, dt = 0.001",
+        &run(Model::Combined, plain, Method::Thesis, 1e-4, 0.001),
         total,
     );
     print_memory_row(
