@@ -65,7 +65,6 @@ fn header_and_row_count_follow_every() {
 }
 
 #[test]
-#[ignore = "two-mass models land with the core"]
 fn two_mass_rows_start_at_the_initial_conditions() {
     let o = springs(&[
         "simulate", "--model", "combined", "--a", "0.4", "--x2", "-0.1", "--v1", "0.2", "--v2",
@@ -82,7 +81,6 @@ fn two_mass_rows_start_at_the_initial_conditions() {
 }
 
 #[test]
-#[ignore = "two-mass models land with the core"]
 fn symmetric_release_is_the_default() {
     let o = springs(&[
         "simulate", "--model", "delayed", "--a", "0.01", "--dt", "0.005", "--tau", "1", "--every",
@@ -296,7 +294,8 @@ const FIGURE_FILES: &[&str] = &[
     "fig-2-2b",
     "fig-2-2c",
     "fig-2-3",
-    "fig-3-1",
+    "fig-3-1-a0_01",
+    "fig-3-1-a0_5",
     "fig-3-2",
     "fig-3-3",
     "fig-3-4",
@@ -304,7 +303,6 @@ const FIGURE_FILES: &[&str] = &[
 ];
 
 #[test]
-#[ignore = "chapters 2 and 3 land with the two-mass core and the analysis"]
 fn figures_writes_every_file_with_real_content() {
     let dir = std::env::temp_dir().join(format!("springs-figures-{}", std::process::id()));
     let _ = std::fs::remove_dir_all(&dir);

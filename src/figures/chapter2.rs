@@ -63,6 +63,26 @@ fn peak_abs(run: &Run) -> f64 {
         .fold(0.0, |m, x| m.max(x.abs()))
 }
 
+/// Twice the largest |x1| of either run before the first light-speed crossing of either, when
+/// one of them crosses it.
+fn sub_light_scale(thesis: &Run, accurate: &Run) -> Option<f64> {
+    let first = [thesis.light_speed_at(), accurate.light_speed_at()]
+        .into_iter()
+        .flatten()
+        .fold(f64::INFINITY, f64::min);
+    if !first.is_finite() {
+        return None;
+    }
+    let peak = |run: &Run| {
+        run.col(Column::Tau)
+            .iter()
+            .zip(run.col(Column::X1))
+            .take_while(|(t, _)| **t <= first)
+            .fold(0.0f64, |m, (_, x)| m.max(x.abs()))
+    };
+    Some(2.0 * peak(thesis).max(peak(accurate)))
+}
+
 /// The measured envelope of the accurate run against the growth law at its last turning point.
 fn envelope_note(run: &Run, a: f64) -> Option<String> {
     let env = envelope(
@@ -161,13 +181,29 @@ pub fn trajectories(a: f64) -> Built {
     )
     .with_x_range(0.0, tau_end);
     fig.series = trajectory_series(&thesis, &accurate, a, tau_end);
-    if let Some(t) = thesis.light_speed_at() {
-        fig.vlines.push((t, "light speed (thesis run)".into()));
+    // Light speed in each run; only the first line is labelled (labels a few tau apart
+    // would overlap), the index says which is which.
+    let crossings = [thesis.light_speed_at(), accurate.light_speed_at()];
+    for (i, t) in crossings.into_iter().flatten().enumerate() {
+        fig.vlines.push((
+            t,
+            if i == 0 {
+                "v = c".into()
+            } else {
+                String::new()
+            },
+        ));
     }
-    if let Some(t) = accurate.light_speed_at() {
-        fig.vlines.push((t, "light speed (accurate run)".into()));
+    let mut notes = comparison_notes(&thesis, &accurate, a);
+    if let Some(cap) = sub_light_scale(&thesis, &accurate) {
+        // Past light speed the motion runs away by orders of magnitude: keep the sub-light
+        // part readable and say so (the CSV keeps every value).
+        fig.y_range = Some((-cap, cap));
+        notes.push(format!(
+            "The plot's y range is clipped to ±{cap:.3} (twice the largest |x| before light \
+             speed); the CSV has every value."
+        ));
     }
-    let notes = comparison_notes(&thesis, &accurate, a);
     Ok((
         vec![Panel {
             suffix: "",
