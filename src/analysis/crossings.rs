@@ -180,6 +180,7 @@ fn lagrange(ts: &[f64], ys: &[f64], t: f64) -> f64 {
 #[derive(Debug, Clone, Copy)]
 struct Hermite {
     t0: f64,
+    t1: f64,
     h: f64,
     x0: f64,
     x1: f64,
@@ -196,6 +197,7 @@ impl Hermite {
         (h > 0.0).then_some(())?;
         Some(Hermite {
             t0,
+            t1,
             h,
             x0: get(x, i)?,
             x1: get(x, i + 1)?,
@@ -219,7 +221,8 @@ impl Hermite {
     /// The sign change of x0, x1 inside the step (they are of opposite sign).
     fn root(&self) -> f64 {
         let s = bracketed_root(|s| self.value(s), 0.0, 1.0, self.x0, self.x1);
-        self.t0 + self.h * s
+        // t0 + h rounds past t1 when |t0| dwarfs t1: keep the root inside its step.
+        (self.t0 + self.h * s).clamp(self.t0, self.t1)
     }
 }
 
@@ -240,7 +243,7 @@ fn bracketed_root<F: Fn(f64) -> f64>(
         }
         let mut t = hi - fhi * width / (fhi - flo);
         if !(t > lo && t < hi) {
-            t = 0.5 * (lo + hi);
+            t = 0.5 * lo + 0.5 * hi; // (lo + hi) / 2 can overflow
         }
         let ft = f(t);
         if ft == 0.0 || !ft.is_finite() {
