@@ -1,6 +1,6 @@
 // Bootstrapping: load the wasm module, show one chapter at a time, drive the active widget from
 // requestAnimationFrame, keep the URL in step with the state, and map the keyboard.
-import init, { Widget } from "../pkg/relativistic_springs.js";
+import init, { Widget, core_steps_per_second } from "../pkg/relativistic_springs.js";
 import { CHAPTERS, parseQuery, toQuery, widgetState } from "./state.js";
 import { applyValue, refreshControls, syncPlayButton, wireControls } from "./controls.js";
 
@@ -137,6 +137,9 @@ async function main() {
   document.addEventListener("keydown", onKey);
   document.addEventListener("visibilitychange", onVisibility);
   requestAnimationFrame(loop);
+  // A handle for the end-to-end tests and the benchmark (tests/e2e/bench-web.mjs): read only
+  // what the page already shows; nothing on the page depends on it.
+  window.relativisticSprings = { widget: (chapter) => widgets.get(chapter)?.widget ?? null, core_steps_per_second };
   document.body.dataset.ready = "1"; // the end-to-end tests wait for this
 }
 

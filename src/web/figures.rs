@@ -40,6 +40,43 @@ pub fn upto(run: &Run, tau: f64, column: Column) -> &[f64] {
     &run.trace.column(column)[..end]
 }
 
+/// What the plots show: the cursor time, and the time window of the time plots (whole
+/// figures for fixed-length runs; pages that move on by half a window for open runs, so their
+/// axes change rarely and a long run stays readable).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct View {
+    /// Cursor time: nothing after it is shown.
+    pub tau: f64,
+    /// Start of the time plots' window.
+    pub from: f64,
+    /// End of the time plots' window.
+    pub to: f64,
+}
+
+/// Most points a phase portrait draws (its segments are long: they cost fill, not count).
+const PHASE_POINTS: usize = 1500;
+
+/// The rows of `run` in the view's window up to its cursor: a column's slice.
+pub fn span<'a>(run: &'a Run, view: &View, column: Column) -> &'a [f64] {
+    let end = run.row_at(view.tau) + 1;
+    let start = run.trace.column(Column::Tau)[..end].partition_point(|&t| t < view.from);
+    &run.trace.column(column)[start..end]
+}
+
+/// Keeps at most `max` points, evenly spaced, always including the last.
+fn thin(points: Vec<(f64, f64)>, max: usize) -> Vec<(f64, f64)> {
+    if points.len() <= max {
+        return points;
+    }
+    let every = points.len().div_ceil(max);
+    let last = points[points.len() - 1];
+    let mut out: Vec<(f64, f64)> = points.into_iter().step_by(every).collect();
+    if out.last() != Some(&last) {
+        out.push(last);
+    }
+    out
+}
+
 /// A run's style: palette colour by index, dashed if it is a comparison run.
 pub fn run_style(i: usize, run: &Run) -> SeriesStyle {
     let style = if run.spec.overlay {
@@ -50,32 +87,36 @@ pub fn run_style(i: usize, run: &Run) -> SeriesStyle {
     style.with_width(1.6)
 }
 
-fn xy(run: &Run, tau: f64, x: Column, y: Column) -> Vec<(f64, f64)> {
-    let (xs, ys) = (upto(run, tau, x), upto(run, tau, y));
+fn xy(run: &Run, view: &View, x: Column, y: Column) -> Vec<(f64, f64)> {
+    let (xs, ys) = (span(run, view, x), span(run, view, y));
     xs.iter().copied().zip(ys.iter().copied()).collect()
 }
 
-/// A per-run time plot of column `c1` (and `c2` for two-mass runs, thinner), with a marker
-/// at the cursor on each run's main curve (so the series layer always shows the present).
-fn time_plot(title: &str, y_label: &str, runs: &[Run], tau: f64, c1: Column, c2: Column) -> Figure {
+/// A per-run time plot of column `c1` (and `c2` for two-mass runs, thinner) over the view's
+/// window, with a marker at the cursor on each run's main curve (so the series layer always
+/// shows the present).
+fn time_plot(
+    title: &str,
+    y_label: &str,
+    runs: &[Run],
+    view: &View,
+    c1: Column,
+    c2: Column,
+) -> Figure {
     let mut curves = Vec::new();
     for (i, run) in runs.iter().enumerate() {
-        let t = upto(run, tau, Column::Tau);
+        let t = span(run, view, Column::Tau);
         let style = run_style(i, run);
-        curves.push(Curve::xy(&run.spec.label, t, upto(run, tau, c1)).styled(style));
+        curves.push(Curve::xy(&run.spec.label, t, span(run, view, c1)).styled(style));
         if run.spec.params.is_two_mass() {
-            curves.push(Curve::xy("", t, upto(run, tau, c2)).styled(style.with_width(0.8)));
+            curves.push(Curve::xy("", t, span(run, view, c2)).styled(style.with_width(0.8)));
         }
     }
-    let mut fig = line_figure(title, "time τ", y_label, &curves).with_legend(runs.len() > 1);
-    now_markers(&mut fig, runs, tau, c1);
-    fig
-}
-
-/// Appends a marker at the cursor on each run's curve of `y` against time.
-fn now_markers(fig: &mut Figure, runs: &[Run], tau: f64, y: Column) {
+    let mut fig = line_figure(title, "time τ", y_label, &curves)
+        .with_legend(runs.len() > 1)
+        .with_x_range(view.from, view.to);
     for (i, run) in runs.iter().enumerate() {
-        if let Some(p) = xy(run, tau, Column::Tau, y).last().copied() {
+        if let Some(p) = xy(run, view, Column::Tau, c1).last().copied() {
             fig.series.push(Series::new(
                 "",
                 vec![p],
@@ -83,6 +124,7 @@ fn now_markers(fig: &mut Figure, runs: &[Run], tau: f64, y: Column) {
             ));
         }
     }
+    fig
 }
 
 /// Energy: E − E₀ for one run (the charts' energy plot); E/E₀ per run when several are compared.
@@ -131,8 +173,9 @@ fn energy(runs: &[Run], tau: f64) -> Figure {
     fig
 }
 
-/// Phase portrait of mass 1: (x, p) for relativistic models, (x, v) otherwise; one orbit per run.
-fn phase(runs: &[Run], tau: f64) -> Figure {
+/// Phase portrait of mass 1 over the view's window: (x, p) for relativistic models, (x, v)
+/// otherwise; one orbit per run, thinned, with the present marked.
+fn phase(runs: &[Run], view: &View) -> Figure {
     let relativistic = runs
         .first()
         .is_some_and(|r| r.spec.params.model.is_relativistic());
@@ -141,24 +184,20 @@ fn phase(runs: &[Run], tau: f64) -> Figure {
     } else {
         (Column::V1, "velocity v₁")
     };
-    if let [run] = runs {
-        return charts::phase_portrait(upto(run, tau, Column::X1), upto(run, tau, col), label);
-    }
+    let orbits: Vec<Vec<(f64, f64)>> = runs
+        .iter()
+        .map(|run| thin(xy(run, view, Column::X1, col), PHASE_POINTS))
+        .collect();
     let curves: Vec<Curve> = runs
         .iter()
+        .zip(&orbits)
         .enumerate()
-        .map(|(i, run)| {
-            Curve::xy(
-                &run.spec.label,
-                upto(run, tau, Column::X1),
-                upto(run, tau, col),
-            )
-            .styled(run_style(i, run))
-        })
+        .map(|(i, (run, orbit))| Curve::pairs(&run.spec.label, orbit).styled(run_style(i, run)))
         .collect();
-    let mut fig = line_figure("Phase portrait", "position x₁", label, &curves);
-    for (i, run) in runs.iter().enumerate() {
-        if let Some(p) = xy(run, tau, Column::X1, col).last().copied() {
+    let mut fig =
+        line_figure("Phase portrait", "position x₁", label, &curves).with_legend(runs.len() > 1);
+    for (i, orbit) in orbits.iter().enumerate() {
+        if let Some(p) = orbit.last().copied() {
             fig.series.push(Series::new(
                 "",
                 vec![p],
@@ -169,25 +208,26 @@ fn phase(runs: &[Run], tau: f64) -> Figure {
     fig
 }
 
-/// Builds the figure of one plot for the runs at cursor `tau`.
-pub fn build(kind: PlotKind, runs: &[Run], tau: f64) -> Figure {
+/// Builds the figure of one plot for the runs as `view` shows them.
+pub fn build(kind: PlotKind, runs: &[Run], view: &View) -> Figure {
     use super::figures_analysis as an;
+    let tau = view.tau;
     match kind {
         PlotKind::Position => {
-            time_plot("Position", "position x", runs, tau, Column::X1, Column::X2)
+            time_plot("Position", "position x", runs, view, Column::X1, Column::X2)
         }
         PlotKind::Velocity => {
             let fig = time_plot(
                 "Velocity",
                 "velocity v / c",
                 runs,
-                tau,
+                view,
                 Column::V1,
                 Column::V2,
             );
             let fast = runs
                 .iter()
-                .any(|r| upto(r, tau, Column::V1).iter().any(|v| v.abs() > 0.5));
+                .any(|r| span(r, view, Column::V1).iter().any(|v| v.abs() > 0.5));
             if fast {
                 fig.with_hline(1.0, "c").with_hline(-1.0, "−c")
             } else {
@@ -195,7 +235,7 @@ pub fn build(kind: PlotKind, runs: &[Run], tau: f64) -> Figure {
             }
         }
         PlotKind::Energy => energy(runs, tau),
-        PlotKind::Phase => phase(runs, tau),
+        PlotKind::Phase => phase(runs, view),
         PlotKind::PeriodAmplitude => an::period_amplitude(runs, tau),
         PlotKind::Envelope => an::envelope(runs, tau),
         PlotKind::Spectrum => an::spectrum(runs, tau),

@@ -15,6 +15,7 @@ use crate::params::Model;
 use crate::trace::Column;
 
 use super::figures::{run_style, upto};
+use super::readout::recent_crossings;
 use super::runner::Run;
 
 /// Zero crossings of mass 1 up to `tau`.
@@ -41,7 +42,7 @@ pub fn period_amplitude(runs: &[Run], tau: f64) -> Figure {
     let a: Vec<f64> = (1..=120).map(|k| a_max * f64::from(k) / 120.0).collect();
     let curve = |f: fn(f64) -> f64| a.iter().map(|&a| f(a)).collect::<Vec<_>>();
     let measured = |run: &Run| {
-        periods(&crossings(run, tau))
+        periods(&recent_crossings(run, run.row_at(tau) + 1))
             .last()
             .map(|p| (run.spec.params.a.abs(), p.1))
     };

@@ -13,6 +13,8 @@ pub mod runner;
 pub mod settings;
 
 #[cfg(target_arch = "wasm32")]
+mod bench;
+#[cfg(target_arch = "wasm32")]
 mod demo;
 #[cfg(target_arch = "wasm32")]
 mod panic;
@@ -25,6 +27,8 @@ mod surface;
 #[cfg(target_arch = "wasm32")]
 mod widget;
 
+#[cfg(target_arch = "wasm32")]
+pub use bench::core_steps_per_second;
 #[cfg(target_arch = "wasm32")]
 pub use demo::draw_spring_demo;
 #[cfg(target_arch = "wasm32")]

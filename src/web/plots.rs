@@ -8,11 +8,12 @@ use wasm_bindgen::{JsCast, JsValue};
 use web_sys::{Element, HtmlCanvasElement};
 
 use crate::charts::{
-    draw_axes, draw_series, reduce_to_columns, ChartError, Frame, LiveRanges, Theme,
+    data_bounds, draw_axes, draw_series, reduce_to_columns, ChartError, Figure, Frame, LiveRanges,
+    Theme,
 };
 
 use super::chapter::PlotKind;
-use super::figures::{build, caption, is_slow};
+use super::figures::{build, caption, is_slow, View};
 use super::runner::Run;
 use super::surface::Surface;
 
@@ -82,6 +83,22 @@ impl PlotView {
         self.frame = None;
     }
 
+    /// Settles the figure's ranges; true when the axes must be redrawn. A fixed range is kept
+    /// (redrawn when it changes); an automatic one grows in nice steps and never shrinks.
+    fn fit_ranges(&mut self, fig: &mut Figure) -> bool {
+        let drawn = self.frame.as_ref().map(|f| (f.x_range(), f.y_range()));
+        match (fig.x_range, fig.y_range) {
+            (Some(_), Some(_)) => self.frame.as_ref().is_none_or(|f| !f.matches(fig)),
+            (Some(x), None) => {
+                let (_, y) = data_bounds(fig, Some(x));
+                let grew = y.is_some_and(|(lo, hi)| self.ranges.y.update(lo, hi));
+                fig.y_range = self.ranges.y.range();
+                grew || drawn.is_none_or(|(dx, _)| dx != x)
+            }
+            _ => self.ranges.fit(fig) || drawn.is_none(),
+        }
+    }
+
     /// A canvas too small for axes and a plot (a very narrow window) says so instead.
     fn too_small(&mut self) -> Result<(), JsValue> {
         self.frame = None;
@@ -100,18 +117,13 @@ impl PlotView {
 
     /// Redraws the plot for the runs at cursor `tau`. Slow plots (analysis of the whole
     /// recording) are only rebuilt when `slow_due`.
-    pub fn draw(&mut self, runs: &[Run], tau: f64, slow_due: bool) -> Result<(), JsValue> {
+    pub fn draw(&mut self, runs: &[Run], view: &View, slow_due: bool) -> Result<(), JsValue> {
         if is_slow(self.kind) && !slow_due && self.frame.is_some() {
             return Ok(());
         }
         let theme = Theme::light().with_scale(self.axes.dpr);
-        let mut fig = build(self.kind, runs, tau);
-        // Plots with fixed ranges redraw their axes when those change; the others grow theirs.
-        let grew = if fig.x_range.is_some() && fig.y_range.is_some() {
-            self.frame.as_ref().is_none_or(|f| !f.matches(&fig))
-        } else {
-            self.ranges.fit(&mut fig)
-        };
+        let mut fig = build(self.kind, runs, view);
+        let grew = self.fit_ranges(&mut fig);
         let frame = match (&self.frame, grew) {
             (Some(frame), false) => frame.clone(),
             _ => {

@@ -35,6 +35,30 @@ pub struct Readouts {
     pub warning: String,
 }
 
+/// Rows a readout looks back over: enough for several periods once the trace has thinned
+/// itself, and cheap however long the run.
+const RECENT_ROWS: usize = 4096;
+
+/// Zero crossings of mass 1 in the recent rows before `end` (all rows if those hold fewer
+/// than three crossings, i.e. less than a period).
+pub fn recent_crossings(run: &Run, end: usize) -> Vec<f64> {
+    let t = &run.trace;
+    let cols = |start: usize| {
+        (
+            &t.column(Column::Tau)[start..end],
+            &t.column(Column::X1)[start..end],
+            &t.column(Column::V1)[start..end],
+        )
+    };
+    let (taus, x1, v1) = cols(end.saturating_sub(RECENT_ROWS));
+    let recent = zero_crossings_with_velocity(taus, x1, v1);
+    if recent.len() >= 3 || end <= RECENT_ROWS {
+        return recent;
+    }
+    let (taus, x1, v1) = cols(0);
+    zero_crossings_with_velocity(taus, x1, v1)
+}
+
 /// The model's reference period and what it is, for amplitude `amp` (the current one for
 /// models whose amplitude grows).
 pub fn reference_period(params: &Params, amp: f64) -> (f64, &'static str) {
@@ -81,12 +105,7 @@ pub fn readouts(runs: &[Run], tau: f64) -> Readouts {
     } else {
         fmt_sig(e - e0)
     };
-    let (taus, x1, v1) = (
-        &t.column(Column::Tau)[..end],
-        &t.column(Column::X1)[..end],
-        &t.column(Column::V1)[..end],
-    );
-    let crossings = zero_crossings_with_velocity(taus, x1, v1);
+    let crossings = recent_crossings(main, end);
     let period = periods(&crossings)
         .last()
         .map_or("–".to_string(), |p| fmt_sig(p.1));
@@ -120,10 +139,11 @@ fn current_amplitude(run: &Run, end: usize) -> f64 {
     if from_energy.is_finite() {
         return from_energy;
     }
+    let start = end.saturating_sub(RECENT_ROWS);
     let (taus, x1, v1) = (
-        &t.column(Column::Tau)[..end],
-        &t.column(Column::X1)[..end],
-        &t.column(Column::V1)[..end],
+        &t.column(Column::Tau)[start..end],
+        &t.column(Column::X1)[start..end],
+        &t.column(Column::V1)[start..end],
     );
     envelope(taus, x1, v1).last().map_or(p.a.abs(), |e| e.1)
 }

@@ -11,6 +11,8 @@ use crate::simulation::Simulation;
 use crate::trace::{Column, Trace};
 
 use super::clock::{steps_per_frame, Clock};
+use super::figures::View;
+use super::readout::reference_period;
 use super::settings::RunSpec;
 
 /// Rows each trace keeps before halving itself (bounded memory however long the run).
@@ -228,6 +230,32 @@ impl Runner {
         };
     }
 
+    /// What the plots show now: the cursor, and the time plots' window (the whole run when it
+    /// has a fixed length; else pages of eight reference periods that move on by half a page).
+    pub fn view(&self) -> View {
+        let tau = self.view_tau();
+        if self.length > 0 {
+            let to = self.length as f64 * self.dt();
+            return View { tau, from: 0.0, to };
+        }
+        let width = self.runs.first().map_or(50.0, |r| {
+            let p = &r.spec.params;
+            8.0 * reference_period(p, p.a.abs()).0
+        });
+        let width = if width.is_finite() && width > 0.0 {
+            width
+        } else {
+            50.0
+        };
+        let half = width / 2.0;
+        let from = (((tau / half).floor() - 1.0) * half).max(0.0);
+        View {
+            tau,
+            from,
+            to: from + width,
+        }
+    }
+
     /// Advances every run by `steps` at the head at once (benchmarks, tests); an open run's
     /// cursor goes live.
     pub fn advance_live(&mut self, steps: u64) {
@@ -288,6 +316,21 @@ mod tests {
         r.scrub(1.0);
         r.step(); // live again: a new physics step
         assert!((r.head_tau() - 0.11).abs() < 1e-9);
+    }
+
+    #[test]
+    fn the_view_pages_by_half_a_window_and_a_figure_shows_all_of_its_run() {
+        let mut r = runner(Chapter::Intro, 0); // window: 8 classical periods = 16 pi
+        let width = 16.0 * std::f64::consts::PI;
+        assert_eq!((r.view().from, r.view().to), (0.0, width));
+        r.advance_live(6000); // tau = 60, in the third half page [8 pi, 16 pi + 8 pi]
+        let v = r.view();
+        assert!(
+            (v.from - width / 2.0).abs() < 1e-9 && v.from < v.tau && v.tau < v.to,
+            "{v:?}"
+        );
+        let r = runner(Chapter::Relativistic, 500);
+        assert_eq!((r.view().from, r.view().to), (0.0, 5.0));
     }
 
     #[test]

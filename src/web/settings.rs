@@ -10,7 +10,7 @@ use crate::params::{Method, Model, Params, Stiffness, MAX_STEPS};
 use super::chapter::{other_stiffness, Chapter, Preset};
 
 /// Longest run the page computes eagerly (a fixed-length run is computed in one go).
-pub const MAX_RUN_STEPS: u64 = 1_000_000;
+pub const MAX_RUN_STEPS: u64 = 200_000;
 
 /// Everything a widget's controls set.
 #[derive(Debug, Clone, PartialEq)]

@@ -83,10 +83,10 @@ impl Widget {
         }
         let slow_due =
             self.dirty || now_ms - self.last_slow_ms >= SLOW_REFRESH_MS || !self.runner.playing();
-        let tau = self.runner.view_tau();
-        draw_scene(&self.scene, self.runner.runs(), tau)?;
+        let view = self.runner.view();
+        draw_scene(&self.scene, self.runner.runs(), view.tau)?;
         for plot in &mut self.plots {
-            plot.draw(self.runner.runs(), tau, slow_due)?;
+            plot.draw(self.runner.runs(), &view, slow_due)?;
         }
         if slow_due {
             self.last_slow_ms = now_ms;

@@ -1,0 +1,114 @@
+// The page's benchmark in headless Chromium on the release build in dist/ (`make bench-web`;
+// a script that prints figures, not a test). It measures:
+//  1. per-frame script time of the busiest chapter (3: seven live plots, two runs) with every
+//     plot 800 CSS px wide and 10^6 steps recorded per run: median, p95, max over 300 frames;
+//  2. figure 2.2 recomputed (three runs of 35 000 steps) when a control changes, plus the
+//     first frame that shows it;
+//  3. the core's steps per second in wasm on the native benchmark's workloads;
+//  4. the .wasm size, raw and gzipped.
+import { readFile } from 'node:fs/promises';
+import { gzipSync } from 'node:zlib';
+import { startSite, openPage, waitReady } from './harness.mjs';
+
+const RECORDED = 1_000_000;
+const FRAMES = 300;
+const BUSY = process.env.BENCH_CHAPTER ?? '3'; // the chapter with the most plots and runs
+
+const site = await startSite();
+const open = async (chapter) => {
+  const { page, context } = await openPage(site.browser, `${site.origin}/?chapter=${chapter}`, {
+    viewport: { width: 1000, height: 900 },
+  });
+  await waitReady(page);
+  await page.addStyleTag({ content: '.plots { grid-template-columns: 800px !important; }' });
+  return { page, context };
+};
+
+try {
+  // 1. Busiest chapter, all plots at 800 px, 10^6 recorded steps per run.
+  {
+    const { page, context } = await open(BUSY);
+    const result = await page.evaluate(async ({ recorded, frames, busy }) => {
+      const w = window.relativisticSprings.widget(busy);
+      w.set_playing(false);
+      const start = performance.now();
+      for (let done = 0; done < recorded; done += 50_000) w.advance(50_000);
+      const advanceMs = performance.now() - start;
+      const widths = [...document.querySelectorAll(`[data-chapter="${busy}"] .plots canvas.axes`)].map((c) => c.clientWidth);
+      w.set_playing(true);
+      const times = [];
+      let t = 0;
+      w.frame(t);
+      for (let i = 0; i < frames; i += 1) {
+        t += 1000 / 60;
+        const t0 = performance.now();
+        w.frame(t);
+        times.push(performance.now() - t0);
+      }
+      w.set_playing(false);
+      times.sort((a, b) => a - b);
+      const q = (p) => times[Math.min(times.length - 1, Math.floor(p * times.length))];
+      return { advanceMs, steps: w.head_steps(), runs: w.run_count(), widths, p50: q(0.5), p95: q(0.95), max: times[times.length - 1] };
+    }, { recorded: RECORDED, frames: FRAMES, busy: BUSY });
+    console.log(`chapter ${BUSY} (${result.runs} runs, plots ${[...new Set(result.widths)].join('/')} px wide, ${result.steps} steps recorded per run; recording took ${(result.advanceMs / 1000).toFixed(1)} s)`);
+    console.log(`  per-frame script time over ${FRAMES} frames: median ${result.p50.toFixed(2)} ms, p95 ${result.p95.toFixed(2)} ms, max ${result.max.toFixed(2)} ms (target p95 < 8 ms)`);
+    await page.screenshot({ path: `target/e2e/bench-chapter-${BUSY}.png`, fullPage: true });
+    await context.close();
+  }
+
+  // 2. Figure 2.2: three runs of 35 000 steps, recomputed when a control changes.
+  {
+    const { page, context } = await open('2');
+    const result = await page.evaluate(() => {
+      const w = window.relativisticSprings.widget('2');
+      w.set_playing(false);
+      w.load_preset('fig2.2');
+      const times = [];
+      for (const dt of ['0.005', '0.005', '0.005', '0.005', '0.005']) {
+        const t0 = performance.now();
+        w.set_param('dt', dt); // recomputes the three runs
+        w.frame(performance.now()); // and draws them
+        times.push(performance.now() - t0);
+      }
+      times.sort((a, b) => a - b);
+      return { runs: w.run_count(), steps: w.head_steps(), median: times[2], worst: times[4] };
+    });
+    console.log(`figure 2.2 (${result.runs} runs x ${result.steps} steps): recompute + first frame, median ${result.median.toFixed(1)} ms, worst ${result.worst.toFixed(1)} ms of 5 (target < 50 ms)`);
+    await context.close();
+  }
+
+  // 3. The core's steps per second in wasm, on the native benchmark's workloads.
+  {
+    const { page, context } = await open('intro');
+    const rows = await page.evaluate(() => {
+      const bench = window.relativisticSprings.core_steps_per_second;
+      const cases = [
+        ['classical', 'accurate', 1.0, 0.001, 1_000_000],
+        ['relativistic', 'accurate', 1.0, 0.001, 1_000_000],
+        ['relativistic', 'rk4', 1.0, 0.001, 1_000_000],
+        ['delayed', 'accurate', 0.01, 0.005, 35_000],
+        ['delayed', 'thesis', 0.01, 0.005, 35_000],
+        ['combined', 'accurate', 0.5, 0.001, 30_000],
+        ['combined', 'thesis', 0.5, 0.001, 30_000],
+      ];
+      return cases.map(([model, method, a, dt, steps]) => {
+        try {
+          return [model, method, bench(model, method, a, dt, steps, 3)];
+        } catch (e) {
+          return [model, method, String(e.message || e)];
+        }
+      });
+    });
+    console.log('core steps per second in wasm (best of 3; compare `make bench` natively):');
+    for (const [model, method, rate] of rows) {
+      console.log(`  ${model.padEnd(13)} ${method.padEnd(9)} ${typeof rate === 'number' ? (rate / 1e6).toFixed(2) + ' M steps/s' : rate}`);
+    }
+    await context.close();
+  }
+
+  // 4. The .wasm size.
+  const wasm = await readFile('dist/pkg/relativistic_springs_bg.wasm');
+  console.log(`wasm: ${wasm.length} bytes, ${gzipSync(wasm, { level: 9 }).length} gzipped (target <= 256000)`);
+} finally {
+  await site.close();
+}
