@@ -14,8 +14,10 @@ pub mod error;
 /// The thesis's figures recomputed and written as CSV and SVG (native only: it writes files).
 #[cfg(not(target_arch = "wasm32"))]
 pub mod figures;
+pub mod history;
 pub mod models;
 pub mod params;
+pub mod retarded;
 pub mod simulation;
 pub mod steppers;
 pub mod trace;
