@@ -89,13 +89,16 @@ function loop(now) {
   requestAnimationFrame(loop);
 }
 
-function isTyping(target) {
-  return target.closest("input, select, textarea, button") !== null;
+// Keys the focused control uses itself: text fields, selects and sliders take arrows and
+// space; a button takes space (it presses it) but not the arrows.
+function ownsKey(target, key) {
+  const control = key === " " ? "input, select, textarea, button" : "input, select, textarea";
+  return target.closest(control) !== null;
 }
 
 function onKey(event) {
   if (!widgets.get(active) || event.altKey || event.ctrlKey || event.metaKey) return;
-  if (isTyping(event.target)) return;
+  if (ownsKey(event.target, event.key)) return;
   const { widget, root } = widgets.get(active);
   if (event.key === " ") widget.set_playing(!widget.playing());
   else if (event.key === "ArrowRight") widget.step();

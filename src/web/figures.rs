@@ -11,7 +11,7 @@ use super::runner::Run;
 /// The caption (and accessible name) of a plot.
 pub fn caption(kind: PlotKind) -> &'static str {
     match kind {
-        PlotKind::Position => "Positions against time (mass 2 thinner; comparison runs dashed).",
+        PlotKind::Position => "Positions against time (with several runs: mass 2 thinner, comparison runs dashed).",
         PlotKind::Velocity => "Velocities against time; the grey lines are light speed, ±c.",
         PlotKind::Energy => "Energy: its change since release (relative to it when runs are compared).",
         PlotKind::Phase => "Phase portrait: position against momentum (velocity for Newtonian models).",
@@ -104,16 +104,24 @@ fn time_plot(
     c2: Column,
 ) -> Figure {
     let mut curves = Vec::new();
+    let single_pair = matches!(runs, [run] if run.spec.params.is_two_mass());
     for (i, run) in runs.iter().enumerate() {
         let t = span(run, view, Column::Tau);
         let style = run_style(i, run);
+        if single_pair {
+            // One pair of masses: each mass in its own colour, named in the legend.
+            curves.push(Curve::xy("mass 1", t, span(run, view, c1)).styled(style));
+            let second = SeriesStyle::solid(1).with_width(1.2);
+            curves.push(Curve::xy("mass 2", t, span(run, view, c2)).styled(second));
+            continue;
+        }
         curves.push(Curve::xy(&run.spec.label, t, span(run, view, c1)).styled(style));
         if run.spec.params.is_two_mass() {
             curves.push(Curve::xy("", t, span(run, view, c2)).styled(style.with_width(0.8)));
         }
     }
     let mut fig = line_figure(title, "time τ", y_label, &curves)
-        .with_legend(runs.len() > 1)
+        .with_legend(runs.len() > 1 || single_pair)
         .with_x_range(view.from, view.to);
     for (i, run) in runs.iter().enumerate() {
         if let Some(p) = xy(run, view, Column::Tau, c1).last().copied() {

@@ -174,6 +174,12 @@ pub fn delay(runs: &[Run], tau: f64) -> Figure {
     fig
 }
 
+/// Half the reference period of a run's model at its release amplitude.
+fn reference_half_period(run: &Run) -> f64 {
+    let p = &run.spec.params;
+    0.5 * super::readout::reference_period(p, p.a.abs()).0
+}
+
 /// Half periods of every run with the thesis's and the adiabatic prediction for the main run.
 pub fn half_period(runs: &[Run], tau: f64) -> Figure {
     let measured: Vec<(String, Vec<(f64, f64)>)> = runs
@@ -200,6 +206,16 @@ pub fn half_period(runs: &[Run], tau: f64) -> Figure {
         if let Ok(points) = adiabatic_growth(a, k, end, (end / 400.0).max(0.01)) {
             predictions.push(("adiabatic".into(), half(points)));
         }
+    }
+    // The thesis's recipe inherits the Newtonian growth law's blow-up: cut the predictions
+    // where they leave the scale of the measurements, so the plot stays readable.
+    let top = measured
+        .iter()
+        .flat_map(|(_, p)| p.iter().map(|q| q.1))
+        .fold(0.0_f64, f64::max);
+    let cap = 2.0 * top.max(runs.first().map_or(0.0, |r| reference_half_period(r)));
+    for (_, points) in &mut predictions {
+        points.retain(|p| p.1 <= cap);
     }
     let m: Vec<Curve> = measured.iter().map(|(l, p)| Curve::pairs(l, p)).collect();
     let p: Vec<Curve> = predictions
@@ -232,7 +248,18 @@ pub fn spacetime(runs: &[Run], tau: f64) -> Figure {
     let mut signals = light_signals(t, x1, upto(run, tau, Column::R1), x2, every);
     signals.extend(light_signals(t, x2, upto(run, tau, Column::R2), x1, every));
     signals.retain(|s| s.test.1 >= lo);
-    charts::spacetime(&t[start..], &x1[start..], &x2[start..], &signals)
+    let mut fig = charts::spacetime(&t[start..], &x1[start..], &x2[start..], &signals)
         .with_x_range(lo_x, hi_x)
-        .with_y_range(lo, lo + window)
+        .with_y_range(lo, lo + window);
+    // The two masses now, at the top of their world lines.
+    for (i, x) in [x1, x2].iter().enumerate() {
+        if let (Some(&x), Some(&now)) = (x.last(), t.last()) {
+            fig.series.push(Series::new(
+                "",
+                vec![(x, now)],
+                SeriesStyle::markers(i, Marker::Circle),
+            ));
+        }
+    }
+    fig
 }

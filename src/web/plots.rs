@@ -8,8 +8,8 @@ use wasm_bindgen::{JsCast, JsValue};
 use web_sys::{Element, HtmlCanvasElement};
 
 use crate::charts::{
-    data_bounds, draw_axes, draw_series, reduce_to_columns, ChartError, Figure, Frame, LiveRanges,
-    Theme,
+    data_bounds, draw_axes, draw_series, reduce_to_columns, ChartError, Figure, Frame,
+    GrowingRange, LiveRanges, Theme,
 };
 
 use super::chapter::PlotKind;
@@ -32,6 +32,16 @@ fn canvas(document: &web_sys::Document, class: &str) -> Result<HtmlCanvasElement
         .dyn_into::<HtmlCanvasElement>()?;
     canvas.set_class_name(class);
     Ok(canvas)
+}
+
+/// Grows `range` to hold `bounds`, unless they are a single value (a run's first sample): a
+/// range grown around one value would be arbitrary and, never shrinking, would stay so.
+fn grow(range: &mut GrowingRange, bounds: Option<(f64, f64)>) {
+    if let Some((lo, hi)) = bounds {
+        if hi - lo > 1e-12 * lo.abs().max(hi.abs()) {
+            range.update(lo, hi);
+        }
+    }
 }
 
 fn js(e: impl std::fmt::Display) -> JsValue {
@@ -84,19 +94,19 @@ impl PlotView {
     }
 
     /// Settles the figure's ranges; true when the axes must be redrawn. A fixed range is kept
-    /// (redrawn when it changes); an automatic one grows in nice steps and never shrinks.
+    /// (and redrawn when it changes); an automatic one grows in nice steps and never shrinks.
     fn fit_ranges(&mut self, fig: &mut Figure) -> bool {
-        let drawn = self.frame.as_ref().map(|f| (f.x_range(), f.y_range()));
-        match (fig.x_range, fig.y_range) {
-            (Some(_), Some(_)) => self.frame.as_ref().is_none_or(|f| !f.matches(fig)),
-            (Some(x), None) => {
-                let (_, y) = data_bounds(fig, Some(x));
-                let grew = y.is_some_and(|(lo, hi)| self.ranges.y.update(lo, hi));
-                fig.y_range = self.ranges.y.range();
-                grew || drawn.is_none_or(|(dx, _)| dx != x)
-            }
-            _ => self.ranges.fit(fig) || drawn.is_none(),
+        if fig.x_range.is_none() {
+            let (x, _) = data_bounds(fig, None);
+            grow(&mut self.ranges.x, x);
+            fig.x_range = self.ranges.x.range();
         }
+        if fig.y_range.is_none() {
+            let (_, y) = data_bounds(fig, fig.x_range);
+            grow(&mut self.ranges.y, y);
+            fig.y_range = self.ranges.y.range();
+        }
+        self.frame.as_ref().is_none_or(|f| !f.matches(fig))
     }
 
     /// A canvas too small for axes and a plot (a very narrow window) says so instead.

@@ -110,7 +110,8 @@ impl Runner {
             for run in &mut runner.runs {
                 run.advance(length);
             }
-            runner.view = Some(0.0);
+            // A figure is shown whole; playing it replays it from the start.
+            runner.view = Some(runner.head_tau());
         }
         Ok(runner)
     }
@@ -337,7 +338,8 @@ mod tests {
     fn fixed_length_runs_are_computed_at_once_and_play_to_their_end() {
         let mut r = runner(Chapter::Relativistic, 500);
         assert!((r.head_tau() - 5.0).abs() < 1e-9, "{}", r.head_tau());
-        assert_eq!(r.view_tau(), 0.0);
+        assert_eq!(r.view_tau(), r.head_tau(), "a figure is shown whole");
+        r.scrub(0.0);
         r.set_playing(true);
         r.frame(0.0, 100.0);
         r.frame(100.0, 100.0); // 10 tau owed, more than the run holds

@@ -234,6 +234,9 @@ impl Widget {
     /// Replaces the runs with fresh ones for `settings`; on error nothing changes.
     fn restart(&mut self, settings: Settings) -> Result<(), SpringsError> {
         let mut runner = Runner::new(settings.runs(), settings.steps)?;
+        if self.runner.playing() && settings.steps > 0 {
+            runner.scrub(0.0); // while playing, a new figure plays from its start
+        }
         runner.set_playing(self.runner.playing());
         self.runner = runner;
         self.settings = settings;

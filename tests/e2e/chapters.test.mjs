@@ -135,8 +135,8 @@ test('navigation keeps each chapter state and updates the URL; back returns', as
 test('keyboard: space plays and pauses, arrows step; every control has a name', async () => {
   const { page, problems, context } = await openPage(site.browser, `${site.origin}/?chapter=1`);
   await waitReady(page);
-  await page.focus('main');
   await setPlaying(page, '1', false);
+  await page.focus('main');
   await page.keyboard.press(' ');
   assert.equal(await playing(page, '1'), true, 'space plays');
   await page.keyboard.press(' ');
@@ -146,9 +146,14 @@ test('keyboard: space plays and pauses, arrows step; every control has a name', 
   await page.waitForTimeout(100);
   const t1 = await tau(page, '1');
   assert.ok(t1 > t0, `right arrow steps forward (${t0} -> ${t1})`);
+  await page.focus(`${W('1')} [data-action="reset"]`);
+  await page.keyboard.press('ArrowRight');
+  await page.waitForTimeout(100);
+  assert.ok((await tau(page, '1')) > t1, 'arrows step with a button focused too');
+  const t2 = await tau(page, '1');
   await page.keyboard.press('ArrowLeft');
   await page.waitForTimeout(100);
-  assert.ok((await tau(page, '1')) < t1, 'left arrow steps back');
+  assert.ok((await tau(page, '1')) < t2, 'left arrow steps back');
   const unnamed = await page.$$eval('[data-widget="1"] :is(button, input, select)', (els) =>
     els.filter((el) => el.offsetParent !== null).filter((el) => {
       const label = el.labels && el.labels.length ? el.labels[0].textContent.trim() : '';
