@@ -76,6 +76,9 @@ fn every_chapter_builds_and_draws_its_scene_and_plots() {
         let root = root();
         let mut widget = Widget::new(chapter, root.clone()).expect("widget");
         widget.frame(0.0).expect("first frame");
+        assert_eq!(text(&root, "tau"), "0.000");
+        widget.advance(400); // enough recorded for every plot (a spectrum needs 16 rows)
+        widget.frame(16.0).expect("a frame");
         let all = canvases(&root);
         assert_eq!(
             all.len(),
@@ -89,7 +92,6 @@ fn every_chapter_builds_and_draws_its_scene_and_plots() {
                 canvas.class_name()
             );
         }
-        assert_eq!(text(&root, "tau"), "0.000");
     }
 }
 
