@@ -1,6 +1,6 @@
 // Bootstrapping: load the wasm module, show one chapter at a time, drive the active widget from
 // requestAnimationFrame, keep the URL in step with the state, and map the keyboard.
-import init, { Widget } from "../pkg/relativistic_springs.js";
+import init, { Widget, core_steps_per_second } from "../pkg/relativistic_springs.js";
 import { CHAPTERS, parseQuery, restoreValues, toQuery, widgetState } from "./state.js";
 import { startEmbed } from "./embed.js";
 import { attachShare, showIgnored } from "./share.js";
@@ -93,13 +93,16 @@ function loop(now) {
   requestAnimationFrame(loop);
 }
 
-function isTyping(target) {
-  return target.closest("input, select, textarea, button") !== null;
+// Keys the focused control uses itself: text fields, selects and sliders take arrows and
+// space; a button takes space (it presses it) but not the arrows.
+function ownsKey(target, key) {
+  const control = key === " " ? "input, select, textarea, button" : "input, select, textarea";
+  return target.closest(control) !== null;
 }
 
 function onKey(event) {
   if (!widgets.get(active) || event.altKey || event.ctrlKey || event.metaKey) return;
-  if (isTyping(event.target)) return;
+  if (ownsKey(event.target, event.key)) return;
   const { widget, root } = widgets.get(active);
   if (event.key === " ") widget.set_playing(!widget.playing());
   else if (event.key === "ArrowRight") widget.step();
@@ -144,6 +147,9 @@ async function main() {
   document.addEventListener("keydown", onKey);
   document.addEventListener("visibilitychange", onVisibility);
   requestAnimationFrame(loop);
+  // A handle for the end-to-end tests and the benchmark (tests/e2e/bench-web.mjs): read only
+  // what the page already shows; nothing on the page depends on it.
+  window.relativisticSprings = { widget: (chapter) => widgets.get(chapter)?.widget ?? null, core_steps_per_second };
   document.body.dataset.ready = "1"; // the end-to-end tests wait for this
 }
 

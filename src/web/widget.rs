@@ -83,10 +83,10 @@ impl Widget {
         }
         let slow_due =
             self.dirty || now_ms - self.last_slow_ms >= SLOW_REFRESH_MS || !self.runner.playing();
-        let tau = self.runner.view_tau();
-        draw_scene(&self.scene, self.runner.runs(), tau)?;
+        let view = self.runner.view();
+        draw_scene(&self.scene, self.runner.runs(), view.tau)?;
         for plot in &mut self.plots {
-            plot.draw(self.runner.runs(), tau, slow_due)?;
+            plot.draw(self.runner.runs(), &view, slow_due)?;
         }
         if slow_due {
             self.last_slow_ms = now_ms;
@@ -244,6 +244,9 @@ impl Widget {
     /// Replaces the runs with fresh ones for `settings`; on error nothing changes.
     fn restart(&mut self, settings: Settings) -> Result<(), SpringsError> {
         let mut runner = Runner::new(settings.runs(), settings.steps)?;
+        if self.runner.playing() && settings.steps > 0 {
+            runner.scrub(0.0); // while playing, a new figure plays from its start
+        }
         runner.set_playing(self.runner.playing());
         self.runner = runner;
         self.settings = settings;
