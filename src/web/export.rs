@@ -19,7 +19,7 @@ mod csv;
 use csv::sample_columns;
 
 use super::chapter::PlotKind;
-use super::figures::build;
+use super::figures::{build, View};
 use super::runner::Run;
 
 /// Columns per pixel of an exported plot's width: finer than the page, so print stays smooth.
@@ -78,15 +78,16 @@ fn reduce_for_print(fig: &mut Figure, width: u32) {
     }
 }
 
-/// The plot `kind` of `runs` at cursor `tau` as an SVG document of `width` × `height` px.
+/// The plot `kind` of `runs` as `view` shows it (cursor, time window), as an SVG document of
+/// `width` × `height` px.
 pub fn plot_svg(
     kind: PlotKind,
     runs: &[Run],
-    tau: f64,
+    view: &View,
     width: u32,
     height: u32,
 ) -> Result<String, ChartError> {
-    let mut fig = build(kind, runs, tau);
+    let mut fig = build(kind, runs, view);
     reduce_for_print(&mut fig, width);
     to_svg(&fig, width, height)
 }
@@ -113,7 +114,7 @@ mod wasm {
                 .ok_or_else(|| js_error(format!("run {run}: this widget has {count} runs")))
         }
 
-        /// Plot `plot` (in page order) as an SVG document of `width` × `height` px, at the cursor.
+        /// Plot `plot` (in page order) as an SVG document of `width` × `height` px, as shown now.
         pub fn export_svg(&self, plot: usize, width: u32, height: u32) -> Result<String, JsValue> {
             let kinds = self.export_plot_kinds();
             let kind = *kinds.get(plot).ok_or_else(|| {
@@ -122,7 +123,7 @@ mod wasm {
                     kinds.len()
                 ))
             })?;
-            plot_svg(kind, self.export_runs(), self.tau(), width, height)
+            plot_svg(kind, self.export_runs(), &self.export_view(), width, height)
                 .map_err(|e| js_error(e.to_string()))
         }
 
@@ -198,6 +199,40 @@ mod tests {
             Some("tau,x1,v1,p1,energy,x2,v2,p2,r1,r2")
         );
         assert!(text.lines().skip(1).all(|l| l.split(',').count() == 10));
+    }
+
+    #[test]
+    fn every_plot_of_a_chapter_exports_as_an_svg_document() {
+        use crate::web::chapter::Chapter;
+        use crate::web::runner::Runner;
+        use crate::web::settings::Settings;
+        for chapter in [Chapter::Relativistic, Chapter::Delayed] {
+            let settings = Settings::new(chapter);
+            let runner = Runner::new(settings.runs(), 400).expect("the default runs start");
+            for &kind in chapter.plots() {
+                let svg = plot_svg(kind, runner.runs(), &runner.view(), 480, 260).expect("drawn");
+                assert!(
+                    svg.starts_with("<svg width=\"480\" height=\"260\""),
+                    "{kind:?}"
+                );
+                assert!(
+                    svg.contains("<polyline") || svg.contains("<path"),
+                    "{kind:?} has lines"
+                );
+            }
+        }
+        let settings = Settings::new(Chapter::Delayed);
+        let runner = Runner::new(settings.runs(), 400).expect("the default runs start");
+        let svg = plot_svg(PlotKind::Position, runner.runs(), &runner.view(), 480, 260);
+        assert!(svg.expect("drawn").contains("Position"));
+        let huge = plot_svg(
+            PlotKind::Position,
+            runner.runs(),
+            &runner.view(),
+            50_000,
+            260,
+        );
+        assert!(huge.is_err(), "an absurd size is an error, not a panic");
     }
 
     #[test]

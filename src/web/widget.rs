@@ -236,6 +236,11 @@ impl Widget {
         self.runner.runs()
     }
 
+    /// What the plots show now (cursor and time window), for export (`export.rs`).
+    pub(super) fn export_view(&self) -> super::figures::View {
+        self.runner.view()
+    }
+
     /// The plots' kinds in page order, for export (`export.rs`).
     pub(super) fn export_plot_kinds(&self) -> &'static [super::chapter::PlotKind] {
         self.settings.chapter.plots()
