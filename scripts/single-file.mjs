@@ -133,7 +133,8 @@ export async function singleFile(dist) {
     return `<script type="module">${code}</script>`;
   });
   const meta = `<meta http-equiv="Content-Security-Policy" content="${singleFilePolicy(hashes)}">`;
-  return html.replace(policy, () => meta);
+  // Marks the page as the single file: its embed snippet has no www/embed-host.js to point at.
+  return html.replace(policy, () => meta).replace(/<html\b/, '<html data-single-file=""');
 }
 
 if (process.argv[1] === fileURLToPath(import.meta.url)) {

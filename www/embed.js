@@ -30,13 +30,15 @@ function attr(text) {
 
 /**
  * The HTML a teacher pastes into course notes: an iframe showing `embedUrl` (an absolute link
- * with embed=1), `height` px tall to start with, and the optional script that resizes it.
+ * with embed=1), `height` px tall to start with, and (unless `withHostScript` is false: the
+ * single file has no www/ beside it) the optional script that resizes it.
  * (No HTML comment in it: this text is inlined in the single file's script, where "<!--" is not
  * allowed.)
  */
-export function embedSnippet(embedUrl, height, title) {
+export function embedSnippet(embedUrl, height, title, withHostScript = true) {
+  const frame = `<iframe src="${attr(embedUrl)}" title="${attr(title)}" loading="lazy"\n`
+    + `  style="width: 100%; height: ${Math.round(height)}px; border: 0;"></iframe>`;
+  if (!withHostScript) return frame;
   const host = new URL("www/embed-host.js", new URL(".", embedUrl)).href;
-  return `<iframe src="${attr(embedUrl)}" title="${attr(title)}" loading="lazy"\n`
-    + `  style="width: 100%; height: ${Math.round(height)}px; border: 0;"></iframe>\n`
-    + `<script src="${attr(host)}" defer></script>`;
+  return `${frame}\n<script src="${attr(host)}" defer></script>`;
 }

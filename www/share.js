@@ -139,7 +139,8 @@ export function attachShare(root, widget, chapter, current, embedded = false) {
       const state = { ...current(), embed: true };
       const title = `Relativistic Springs: ${document.querySelector(`#h-${chapter}`)?.textContent ?? `chapter ${chapter}`}`;
       const height = root.getBoundingClientRect().height + 24;
-      offer(bar, bar.querySelector('[data-share-field="embed"]'), embedSnippet(linkTo(state), height, title), "Embed snippet");
+      const hosted = !document.documentElement.hasAttribute("data-single-file");
+      offer(bar, bar.querySelector('[data-share-field="embed"]'), embedSnippet(linkTo(state), height, title, hosted), "Embed snippet");
     } else if (action === "csv") {
       const run = picker ? Number(picker.value) : 0;
       const labels = widget.export_run_labels();

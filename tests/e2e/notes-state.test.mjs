@@ -73,3 +73,13 @@ test('a markup payload stays a plain string in the ignored list', () => {
   assert.equal(ignored.length, 1);
   assert.equal(describeIgnored(ignored[0]), `a = ${JSON.stringify(payload)}: must be a finite number`);
 });
+
+test('the embed snippet escapes the link and title, and can leave out the resizer script', async () => {
+  const { embedSnippet } = await import('../../www/embed.js');
+  const url = 'https://example.org/course/springs/?chapter=2&a=0.05&embed=1';
+  const snippet = embedSnippet(url, 812.4, 'Springs: "2" <delayed>');
+  assert.equal(snippet, '<iframe src="https://example.org/course/springs/?chapter=2&amp;a=0.05&amp;embed=1" '
+    + 'title="Springs: &quot;2&quot; &lt;delayed>" loading="lazy"\n  style="width: 100%; height: 812px; border: 0;"></iframe>\n'
+    + '<script src="https://example.org/course/springs/www/embed-host.js" defer></script>');
+  assert.doesNotMatch(embedSnippet(url, 500, 't', false), /<script/);
+});
