@@ -3,7 +3,7 @@
 import init, { Widget, core_steps_per_second } from "../pkg/relativistic_springs.js";
 import { CHAPTERS, parseQuery, restoreValues, toQuery, widgetState } from "./state.js";
 import { startEmbed } from "./embed.js";
-import { attachShare, showIgnored } from "./share.js";
+import { attachShare, menuChoices, showIgnored } from "./share.js";
 import { applyValue, refreshControls, syncPlayButton, wireControls } from "./controls.js";
 
 const widgets = new Map();          // chapter -> { widget, root }; each keeps its state while hidden
@@ -38,7 +38,7 @@ function ensureWidget(chapter, values) {
   }
   const entry = { widget, root };
   widgets.set(chapter, entry);
-  const ignored = [...linkIgnored.splice(0), ...restoreValues(widget, values)];
+  const ignored = [...linkIgnored.splice(0), ...restoreValues(widget, values, menuChoices(root))];
   for (const item of ignored) if (item.control) applyValue(root, widget, item.name, item.value); // shows why beside it
   wireControls(root, widget, () => updateUrl("replace"));
   attachShare(root, widget, chapter, () => widgetState(chapter, widget, embedded), embedded);

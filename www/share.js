@@ -20,6 +20,14 @@ function say(bar, message) {
   bar.querySelector("[data-share-status]").textContent = message;
 }
 
+/** For restoreValues: the values a menu (select) of the widget in `root` offers, or null. */
+export function menuChoices(root) {
+  return (name) => {
+    const menu = root.querySelector(`select[data-param="${CSS.escape(name)}"]`);
+    return menu ? [...menu.options].map((o) => o.value) : null;
+  };
+}
+
 /**
  * Shows the parts of a link that were ignored, with why, at the top of `root` (a widget).
  * `ignored` is [{ name, value, reason }]; nothing is shown when it is empty.

@@ -91,9 +91,11 @@ export function settingNames(widget) {
  * Applies a link's `values` to a fresh widget: the preset first (it sets several values),
  * then the rest, each validated by the widget. Returns what was refused, as
  * [{ name, value, reason, control }] where `control` says whether the chapter has a control of
- * that name (so the page can also show the reason beside it).
+ * that name (so the page can also show the reason beside it). `offered(name)` may return the
+ * only values a control can show (a menu's options): others are refused, since the control
+ * would not show the state.
  */
-export function restoreValues(widget, values) {
+export function restoreValues(widget, values, offered = () => null) {
   const known = settingNames(widget);
   const names = Object.keys(values);
   const order = [...names.filter((n) => n === "preset"), ...names.filter((n) => n !== "preset")];
@@ -102,6 +104,12 @@ export function restoreValues(widget, values) {
     const value = values[name];
     if (!known.includes(name)) {
       ignored.push({ ...ignoredItem(name, value, `not a setting of this chapter (it has ${known.join(", ")})`), control: false });
+      continue;
+    }
+    const choices = offered(name);
+    if (choices && !choices.includes(value)) {
+      // The widget might take it, but the control could not show it: the state would be hidden.
+      ignored.push({ ...ignoredItem(name, value, `the page offers ${choices.join(", ")}`), control: false });
       continue;
     }
     try {

@@ -63,6 +63,9 @@ test('from file:// a link to a state restores it, and another chapter runs too',
   const canvases = await canvasReport(page);
   assert.ok(canvases.length >= 3 && canvases.every((c) => c.drawn), JSON.stringify(canvases));
   assert.equal(await page.$('[data-widget="1"] [data-share="embed"]'), null, 'no Embed button on a file');
+  const [download] = await Promise.all([page.waitForEvent('download'), page.click('[data-widget="3"] [data-share="csv"]')]);
+  const csv = await readFile(await download.path(), 'utf8');
+  assert.match(csv, /^tau,x1,v1,p1,energy,x2,v2,p2,r1,r2\n0(\.0)?,/, 'the CSV export works offline too');
   assert.deepEqual(problems, []);
   await context.close();
 });

@@ -83,3 +83,11 @@ test('the embed snippet escapes the link and title, and can leave out the resize
     + '<script src="https://example.org/course/springs/www/embed-host.js" defer></script>');
   assert.doesNotMatch(embedSnippet(url, 500, 't', false), /<script/);
 });
+
+test('a value the control could not show (not among the options of a menu) is refused', () => {
+  const widget = fakeWidget();
+  const offered = (name) => (name === 'method' ? ['accurate', 'thesis'] : null);
+  const ignored = restoreValues(widget, { method: 'rk4', a: '0.3' }, offered);
+  assert.deepEqual(widget.applied, ['a']);
+  assert.equal(describeIgnored(ignored[0]), 'method = "rk4": the page offers accurate, thesis');
+});
