@@ -2,6 +2,7 @@
 // inlined wasm, draws, logs nothing, fetches nothing, and runs under its own hash-based CSP.
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
+import { createHash } from 'node:crypto';
 import { readFile } from 'node:fs/promises';
 import { resolve } from 'node:path';
 import { pathToFileURL } from 'node:url';
@@ -13,18 +14,22 @@ let site;
 before(async () => { site = await startSite(); });
 after(async () => { await site?.close(); });
 
-test('the single file is self-contained: one inline module script, no file it would load', async () => {
+test('the single file is self-contained: one inline module script, allowed by its hash', async () => {
   const html = await readFile(FILE, 'utf8');
-  assert.equal((html.match(/<script\b/g) ?? []).length, 1, 'exactly one script');
-  assert.match(html, /<script type="module">/);
-  assert.doesNotMatch(html, /\b(?:src|href)="(?!data:|#|\?)[^"]*"/, 'every src/href is a data: URL or in-page');
-  const policy = html.match(/http-equiv="Content-Security-Policy" content="([^"]+)"/)?.[1] ?? '';
-  assert.match(policy, /script-src 'sha256-[A-Za-z0-9+/=]{44}' 'wasm-unsafe-eval';/, policy);
-  assert.doesNotMatch(policy, /script-src[^;]*'unsafe-inline'/, 'no unsafe-inline for scripts');
+  const inline = [...html.matchAll(/<script type="module">([\s\S]*?)<\/script>/g)];
+  assert.equal(inline.length, 1, 'exactly one inline module script');
+  const rest = html.replace(inline[0][0], '');
+  assert.doesNotMatch(rest, /<script\b/, 'no other script');
+  assert.doesNotMatch(rest, /\b(?:src|href)="(?!data:|#|\?)[^"]*"/, 'every src/href outside the script is a data: URL or in-page');
+  const policy = rest.match(/http-equiv="Content-Security-Policy" content="([^"]+)"/)?.[1] ?? '';
+  const hash = createHash('sha256').update(inline[0][1], 'utf8').digest('base64');
+  assert.ok(policy.includes(`script-src 'sha256-${hash}' 'wasm-unsafe-eval';`), policy);
+  assert.doesNotMatch(policy, /'unsafe-inline'[^;]*;.*style|script-src[^;]*'unsafe-inline'/, 'no unsafe-inline for scripts');
+  assert.match(policy, /^default-src 'none';/);
 });
 
 test('opened from file:// it starts the wasm, draws every canvas, and logs no error', async () => {
-  const { page, problems, context } = await openPage(site.browser, fileUrl, { origin: fileUrl });
+  const { page, problems, context } = await openPage(site.browser, fileUrl, { origin: 'file://' });
   const requests = [];
   page.on('request', (r) => requests.push(r.url()));
   await waitReady(page);
@@ -44,5 +49,23 @@ test('opened from file:// it starts the wasm, draws every canvas, and logs no er
   assert.equal(violations.length, 1, problems.join('\n'));
   await page.screenshot({ path: `${SCREENSHOTS}/notes-single-file.png`, fullPage: true });
   assert.deepEqual(problems.filter((p) => !violations.includes(p)), [], 'no other console error or warning');
+  await context.close();
+});
+
+test('from file:// a link to a state restores it, and another chapter runs too', async () => {
+  const { page, problems, context } = await openPage(site.browser, `${fileUrl}?chapter=1&a=0.5&dt=0.005`, { origin: 'file://' });
+  await waitReady(page);
+  assert.equal(await page.inputValue('[data-widget="1"] [data-param="a"]'), '0.5');
+  assert.equal(await page.inputValue('[data-widget="1"] [data-param="dt"]'), '0.005');
+  await page.click('[data-nav="3"]');
+  await page.waitForTimeout(500);
+  assert.match(page.url(), /\?chapter=3/);
+  const canvases = await canvasReport(page);
+  assert.ok(canvases.length >= 3 && canvases.every((c) => c.drawn), JSON.stringify(canvases));
+  assert.equal(await page.$('[data-widget="1"] [data-share="embed"]'), null, 'no Embed button on a file');
+  const [download] = await Promise.all([page.waitForEvent('download'), page.click('[data-widget="3"] [data-share="csv"]')]);
+  const csv = await readFile(await download.path(), 'utf8');
+  assert.match(csv, /^tau,x1,v1,p1,energy,x2,v2,p2,r1,r2\n0(\.0)?,/, 'the CSV export works offline too');
+  assert.deepEqual(problems, []);
   await context.close();
 });
