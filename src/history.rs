@@ -39,7 +39,18 @@ pub struct History {
     max_abs_v: f64,
     clamped: Cell<u64>,
     kink_segment: u64,
-    kink: (f64, [f64; 2]),
+    kink: Kink,
+}
+
+/// A point inside one segment where the motion is less smooth, splitting it in two pieces.
+#[derive(Debug, Clone, Copy, Default)]
+struct Kink {
+    t: f64,
+    node: [f64; 2],
+    left: f64,
+    inv_left: f64,
+    right: f64,
+    inv_right: f64,
 }
 
 impl History {
@@ -66,7 +77,7 @@ impl History {
             max_abs_v: v0.abs(),
             clamped: Cell::new(0),
             kink_segment: u64::MAX,
-            kink: (0.0, [0.0; 2]),
+            kink: Kink::default(),
         }
     }
 
@@ -154,9 +165,17 @@ impl History {
     /// never reaches behind the last meeting.
     pub fn set_kink(&mut self, k: u64, t: f64, x: f64, v: f64) {
         let (s0, s1) = (k as f64 * self.h, (k + 1) as f64 * self.h);
-        if t - s0 > 1e-9 * self.h && s1 - t > 1e-9 * self.h {
+        let (left, right) = (t - s0, s1 - t);
+        if left > 1e-9 * self.h && right > 1e-9 * self.h {
             self.kink_segment = k;
-            self.kink = (t, [x, v]);
+            self.kink = Kink {
+                t,
+                node: [x, v],
+                left,
+                inv_left: 1.0 / left,
+                right,
+                inv_right: 1.0 / right,
+            };
         }
     }
 
@@ -215,14 +234,16 @@ impl History {
         hermite_scaled(n0, n1, self.h, self.inv_h, theta)
     }
 
-    #[cold]
+    /// The kinked segment: read for long stretches when a mass recedes at nearly light speed
+    /// after a meeting (dr/dtau = (1 - v) / (1 + v) is then tiny), so no divisions here.
+    #[inline]
     fn eval_kinked(&self, k: u64, s: f64, n0: [f64; 2], n1: [f64; 2]) -> Point {
-        let (t, nk) = self.kink;
-        let (s0, s1) = (k as f64 * self.h, (k + 1) as f64 * self.h);
-        if s < t {
-            hermite(n0, nk, t - s0, (s - s0) / (t - s0))
+        let q = &self.kink;
+        if s < q.t {
+            let s0 = k as f64 * self.h;
+            hermite_scaled(n0, q.node, q.left, q.inv_left, (s - s0) * q.inv_left)
         } else {
-            hermite(nk, n1, s1 - t, (s - t) / (s1 - t))
+            hermite_scaled(q.node, n1, q.right, q.inv_right, (s - q.t) * q.inv_right)
         }
     }
 }

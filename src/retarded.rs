@@ -52,6 +52,48 @@ pub fn retarded_time(src: &History, t: f64, x_test: f64, guess: f64) -> Root {
     }
 }
 
+/// Both masses' retarded times at once, [`retarded_time`] for each: `srcs[i]` is the history
+/// of the mass that test position `x_test[i]` looks at. The common case (a good guess, one
+/// Newton step to machine precision) runs for both side by side, so the two dependency chains
+/// overlap; anything else falls back to the full search.
+#[inline]
+pub fn retarded_times(srcs: [&History; 2], t: f64, x_test: [f64; 2], guess: [f64; 2]) -> [Root; 2] {
+    let tol = tolerance(t);
+    let a = one_newton_step(srcs[0], t, x_test[0], guess[0], tol);
+    let b = one_newton_step(srcs[1], t, x_test[1], guess[1], tol);
+    [
+        a.unwrap_or_else(|| retarded_time(srcs[0], t, x_test[0], guess[0])),
+        b.unwrap_or_else(|| retarded_time(srcs[1], t, x_test[1], guess[1])),
+    ]
+}
+
+/// One evaluation at the guess and one Newton step, accepted only if its quadratic error
+/// estimate is below `tol` and the source stayed below light speed since the root.
+#[inline(always)]
+fn one_newton_step(src: &History, t: f64, x_test: f64, guess: f64, tol: f64) -> Option<Root> {
+    if guess.is_nan() || guess > t {
+        return None;
+    }
+    let (g, p, sigma) = residual(src, t, x_test, guess);
+    let slope = -1.0 + sigma * p.v;
+    let step = -g / slope;
+    let next = guess + step;
+    let small = 0.5 * p.a.abs() * step * step <= tol * -slope;
+    let fine = slope < -1e-6 && small && step.abs() <= 1e-4 * (1.0 + guess.abs()) && next <= t;
+    if !fine || src.last_superluminal() >= next - src.spacing() {
+        return None;
+    }
+    Some(Root {
+        r: next,
+        source: Point {
+            x: p.x + step * (p.v + 0.5 * step * p.a),
+            v: p.v + step * p.a,
+            a: p.a,
+        },
+        sigma,
+    })
+}
+
 fn tolerance(t: f64) -> f64 {
     2.0 * f64::EPSILON * t.abs().max(1.0)
 }

@@ -5,7 +5,7 @@ use super::{Engine, Watch};
 use crate::error::SpringsError;
 use crate::history::{hermite, hermite_zero, History};
 use crate::models::TwoMass;
-use crate::retarded::{retarded_time, Root};
+use crate::retarded::{retarded_times, Root};
 use crate::simulation::Sample;
 
 /// Nodes of history kept behind the oldest retarded time still in use.
@@ -88,10 +88,7 @@ impl<M: TwoMass> RetardedRk4<M> {
     /// Retarded roots of both masses at time t for state y: r1 on mass 2's history, r2 on 1's.
     #[inline]
     fn solve(&self, t: f64, y: &[f64; 4], guess: [f64; 2]) -> [Root; 2] {
-        [
-            retarded_time(&self.hist[1], t, y[0], guess[0]),
-            retarded_time(&self.hist[0], t, y[2], guess[1]),
-        ]
+        retarded_times([&self.hist[1], &self.hist[0]], t, [y[0], y[2]], guess)
     }
 
     #[inline]
