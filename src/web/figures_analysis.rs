@@ -213,7 +213,7 @@ pub fn half_period(runs: &[Run], tau: f64) -> Figure {
         .iter()
         .flat_map(|(_, p)| p.iter().map(|q| q.1))
         .fold(0.0_f64, f64::max);
-    let cap = 2.0 * top.max(runs.first().map_or(0.0, |r| reference_half_period(r)));
+    let cap = 2.0 * top.max(runs.first().map_or(0.0, reference_half_period));
     for (_, points) in &mut predictions {
         points.retain(|p| p.1 <= cap);
     }
