@@ -2,7 +2,7 @@
 //! (exact periods, crossings, envelope, spectrum, growth law) laid over them. Builds plain
 //! `charts::Figure`s; drawing them is `plots.rs`'s job.
 
-use crate::charts::{self, line_figure, Curve, Figure, Marker, Series, SeriesStyle};
+use crate::charts::{self, line_figure, reduce_xy, Curve, Figure, Marker, Series, SeriesStyle};
 use crate::trace::Column;
 
 use super::chapter::PlotKind;
@@ -26,11 +26,18 @@ pub fn caption(kind: PlotKind) -> &'static str {
     }
 }
 
-/// Plots built from an analysis of the whole recording, refreshed a few times a second.
-pub fn is_slow(kind: PlotKind) -> bool {
+/// Plots of the whole recording (trends and analyses): refreshed a few times a second, one per
+/// frame, while the plots of the present (position, velocity, phase, spacetime) follow every
+/// frame.
+pub fn is_history(kind: PlotKind) -> bool {
     matches!(
         kind,
-        PlotKind::Envelope | PlotKind::Spectrum | PlotKind::HalfPeriod | PlotKind::PeriodAmplitude
+        PlotKind::Energy
+            | PlotKind::Delay
+            | PlotKind::Envelope
+            | PlotKind::Spectrum
+            | PlotKind::HalfPeriod
+            | PlotKind::PeriodAmplitude
     )
 }
 
@@ -38,6 +45,21 @@ pub fn is_slow(kind: PlotKind) -> bool {
 pub fn upto(run: &Run, tau: f64, column: Column) -> &[f64] {
     let end = run.row_at(tau) + 1;
     &run.trace.column(column)[..end]
+}
+
+/// Pixel columns a plot of the whole recording is reduced to before it is built: more than
+/// any plot is wide in device pixels, so the drawn envelope is exact, and the figure (its
+/// ranges, its final reduction) then handles a few thousand points however long the run.
+const HISTORY_COLUMNS: u32 = 2048;
+
+/// Columns `x`, `y` reduced to [`HISTORY_COLUMNS`] columns over their own x span (min and
+/// max kept per column), as two columns again.
+pub fn history(x: &[f64], y: &[f64]) -> (Vec<f64>, Vec<f64>) {
+    let span = match (x.first(), x.last()) {
+        (Some(&a), Some(&b)) if b > a => (a, b),
+        _ => return (x.to_vec(), y.to_vec()),
+    };
+    reduce_xy(x, y, span, HISTORY_COLUMNS).into_iter().unzip()
 }
 
 /// What the plots show: the cursor time, and the time window of the time plots (whole
@@ -138,7 +160,8 @@ fn time_plot(
 /// Energy: E − E₀ for one run (the charts' energy plot); E/E₀ per run when several are compared.
 fn energy(runs: &[Run], tau: f64) -> Figure {
     if let [run] = runs {
-        let mut fig = charts::energy(upto(run, tau, Column::Tau), upto(run, tau, Column::Energy));
+        let (t, e) = history(upto(run, tau, Column::Tau), upto(run, tau, Column::Energy));
+        let mut fig = charts::energy(&t, &e);
         let now = fig.series.first().and_then(|s| s.points.last().copied());
         if let Some(p) = now {
             fig.series.push(Series::new(
@@ -149,21 +172,19 @@ fn energy(runs: &[Run], tau: f64) -> Figure {
         }
         return fig;
     }
-    let ratios: Vec<Vec<f64>> = runs
+    let ratios: Vec<(Vec<f64>, Vec<f64>)> = runs
         .iter()
         .map(|run| {
-            let e = upto(run, tau, Column::Energy);
+            let (t, e) = history(upto(run, tau, Column::Tau), upto(run, tau, Column::Energy));
             let e0 = e.first().copied().filter(|v| *v != 0.0).unwrap_or(1.0);
-            e.iter().map(|v| v / e0).collect()
+            (t, e.iter().map(|v| v / e0).collect())
         })
         .collect();
     let curves: Vec<Curve> = runs
         .iter()
         .zip(&ratios)
         .enumerate()
-        .map(|(i, (run, r))| {
-            Curve::xy(&run.spec.label, upto(run, tau, Column::Tau), r).styled(run_style(i, run))
-        })
+        .map(|(i, (run, (t, r)))| Curve::xy(&run.spec.label, t, r).styled(run_style(i, run)))
         .collect();
     let mut fig = line_figure("Energy relative to release", "time τ", "E / E₀", &curves);
     let ends: Vec<(usize, (f64, f64))> = fig
@@ -250,5 +271,50 @@ pub fn build(kind: PlotKind, runs: &[Run], view: &View) -> Figure {
         PlotKind::Delay => an::delay(runs, tau),
         PlotKind::HalfPeriod => an::half_period(runs, tau),
         PlotKind::Spacetime => an::spacetime(runs, tau),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::web::chapter::Chapter;
+    use crate::web::runner::Runner;
+    use crate::web::settings::Settings;
+
+    #[test]
+    fn every_plot_of_every_chapter_builds_at_release_and_later() {
+        for chapter in [
+            Chapter::Intro,
+            Chapter::Relativistic,
+            Chapter::Delayed,
+            Chapter::Combined,
+            Chapter::Closing,
+        ] {
+            let mut runner = Runner::new(Settings::new(chapter).runs(), 0).expect("runs");
+            for steps in [0, 2000] {
+                runner.advance_live(steps);
+                for &kind in chapter.plots() {
+                    let fig = build(kind, runner.runs(), &runner.view());
+                    let points: usize = fig.series.iter().map(|s| s.points.len()).sum();
+                    let needs_data = kind == PlotKind::Spectrum && steps == 0; // 16 rows at least
+                    assert!(
+                        points > 0 || needs_data,
+                        "{chapter:?} {kind:?} after {steps} steps: no points"
+                    );
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn history_keeps_the_extremes_of_a_long_column() {
+        let x: Vec<f64> = (0..100_000).map(f64::from).collect();
+        let y: Vec<f64> = x.iter().map(|t| (t * 0.37).sin()).collect();
+        let (hx, hy) = history(&x, &y);
+        assert!(hx.len() <= 4 * HISTORY_COLUMNS as usize + 8, "{}", hx.len());
+        let max = hy.iter().copied().fold(f64::MIN, f64::max);
+        let true_max = y.iter().copied().fold(f64::MIN, f64::max);
+        assert_eq!(max, true_max);
+        assert_eq!((hx[0], *hx.last().expect("points")), (0.0, 99_999.0));
     }
 }

@@ -10,11 +10,13 @@ use crate::analysis::exact::{
 use crate::analysis::growth::{blow_up_time, growth_envelope};
 use crate::analysis::prediction::{adiabatic_growth, thesis_prediction, PredictionPoint};
 use crate::analysis::spectrum::spectrum as power_spectrum;
-use crate::charts::{self, light_signals, nice_bounds, Curve, Figure, Marker, Series, SeriesStyle};
-use crate::params::Model;
+use crate::charts::{self, light_signals, line_figure, Curve, Figure, Marker, Series, SeriesStyle};
+use std::cell::RefCell;
+
+use crate::params::{Model, Stiffness};
 use crate::trace::Column;
 
-use super::figures::{run_style, upto};
+use super::figures::{history, run_style, upto};
 use super::readout::recent_crossings;
 use super::runner::Run;
 
@@ -156,22 +158,87 @@ pub fn spectrum(runs: &[Run], tau: f64) -> Figure {
 
 /// The delay τ − r of both masses for the main run; mass 1's for the others.
 pub fn delay(runs: &[Run], tau: f64) -> Figure {
-    let Some(main) = runs.first() else {
-        return Figure::default();
-    };
-    let t = upto(main, tau, Column::Tau);
-    let mut fig = charts::delay(t, upto(main, tau, Column::R1), upto(main, tau, Column::R2));
-    for (i, run) in runs.iter().enumerate().skip(1) {
+    let lag = |run: &Run, r: Column| {
         let t = upto(run, tau, Column::Tau);
         let lag: Vec<f64> = t
             .iter()
-            .zip(upto(run, tau, Column::R1))
+            .zip(upto(run, tau, r))
             .map(|(t, r)| t - r)
             .collect();
-        let c = Curve::xy(&run.spec.label, t, &lag);
-        fig.series.push(c.to_series(run_style(i + 1, run)));
+        history(t, &lag)
+    };
+    let mut lags = Vec::new();
+    for (i, run) in runs.iter().enumerate() {
+        let named = |what: &str| {
+            if runs.len() > 1 {
+                format!("{} ({what})", run.spec.label)
+            } else {
+                what.to_string()
+            }
+        };
+        lags.push((
+            named("mass 1: τ − r₁"),
+            lag(run, Column::R1),
+            run_style(i, run),
+        ));
+        if i == 0 {
+            lags.push((
+                named("mass 2: τ − r₂"),
+                lag(run, Column::R2),
+                SeriesStyle::solid(1).with_width(1.2),
+            ));
+        }
     }
-    fig
+    let curves: Vec<Curve> = lags
+        .iter()
+        .map(|(l, (t, d), style)| Curve::xy(l, t, d).styled(*style))
+        .collect();
+    // The charts' `delay` builder, on columns reduced first (its two curves share one τ column,
+    // which two reductions do not).
+    line_figure(
+        "Retarded time: delay τ − r",
+        "time τ",
+        "delay τ − r",
+        &curves,
+    )
+}
+
+/// A curve's points.
+type Curve2 = Vec<(f64, f64)>;
+
+/// Predicted half periods (thesis, adiabatic) for release `a` over [0, H], H the first of
+/// 25·2^k at or past `tau`. They depend on (a, stiffness, H) only, so they are kept and only
+/// recomputed when the run outgrows H (a logarithmic number of times).
+fn predicted_half_periods(a: f64, k: Stiffness, tau: f64) -> (Curve2, Curve2) {
+    type Cached = ((u64, Stiffness, u64), Curve2, Curve2);
+    thread_local! {
+        static CACHE: RefCell<Option<Cached>> = const { RefCell::new(None) };
+    }
+    let mut horizon = 25.0;
+    while horizon < tau && horizon < 1e9 {
+        horizon *= 2.0;
+    }
+    let key = (a.to_bits(), k, f64::to_bits(horizon));
+    let half = |pts: Vec<PredictionPoint>| {
+        pts.iter()
+            .map(|p| (p.tau, p.half_period()))
+            .collect::<Vec<_>>()
+    };
+    CACHE.with(|cache| {
+        if let Some((cached, thesis, adiabatic)) = cache.borrow().as_ref() {
+            if *cached == key {
+                return (thesis.clone(), adiabatic.clone());
+            }
+        }
+        let grid: Vec<f64> = (0..=400).map(|i| horizon * f64::from(i) / 400.0).collect();
+        let thesis = thesis_prediction(a, k, &grid).map(half).unwrap_or_default();
+        // Steps of at least 0.01 and at most 800 of them: cheap at any run length.
+        let adiabatic = adiabatic_growth(a, k, horizon, (horizon / 800.0).max(0.01))
+            .map(half)
+            .unwrap_or_default();
+        *cache.borrow_mut() = Some((key, thesis.clone(), adiabatic.clone()));
+        (thesis, adiabatic)
+    })
 }
 
 /// Half the reference period of a run's model at its release amplitude.
@@ -192,20 +259,10 @@ pub fn half_period(runs: &[Run], tau: f64) -> Figure {
         .filter(|r| r.spec.params.model == Model::Combined)
     {
         let (a, k) = (main.spec.params.a.abs(), main.spec.params.stiffness);
-        let end = tau.max(1.0);
-        let grid: Vec<f64> = (0..=200).map(|i| end * f64::from(i) / 200.0).collect();
-        let half = |pts: Vec<PredictionPoint>| {
-            pts.iter()
-                .map(|p| (p.tau, p.half_period()))
-                .collect::<Vec<_>>()
-        };
-        if let Ok(points) = thesis_prediction(a, k, &grid) {
-            predictions.push(("thesis: T₂(A(τ))/2".into(), half(points)));
-        }
-        // Steps of at least 0.01 and at most 400 of them: cheap at any run length.
-        if let Ok(points) = adiabatic_growth(a, k, end, (end / 400.0).max(0.01)) {
-            predictions.push(("adiabatic".into(), half(points)));
-        }
+        let (thesis, adiabatic) = predicted_half_periods(a, k, tau);
+        let upto_now = |p: &[(f64, f64)]| p.iter().copied().filter(|q| q.0 <= tau).collect();
+        predictions.push(("thesis: T₂(A(τ))/2".into(), upto_now(&thesis)));
+        predictions.push(("adiabatic".into(), upto_now(&adiabatic)));
     }
     // The thesis's recipe inherits the Newtonian growth law's blow-up: cut the predictions
     // where they leave the scale of the measurements, so the plot stays readable.
@@ -225,6 +282,16 @@ pub fn half_period(runs: &[Run], tau: f64) -> Figure {
     charts::half_period(&m, &p)
 }
 
+/// The smallest of 1, 2, 5 times a power of ten at or above `v` (> 0).
+fn one_two_five(v: f64) -> f64 {
+    let decade = 10f64.powf(v.log10().floor());
+    [1.0, 2.0, 5.0, 10.0]
+        .iter()
+        .map(|m| m * decade)
+        .find(|&s| s >= v)
+        .unwrap_or(10.0 * decade)
+}
+
 /// Spacetime diagram of the main run, in pages of time so that the axes change rarely.
 pub fn spacetime(runs: &[Run], tau: f64) -> Figure {
     let Some(run) = runs.first() else {
@@ -234,7 +301,10 @@ pub fn spacetime(runs: &[Run], tau: f64) -> Figure {
         .iter()
         .flat_map(|&c| run.trace.column(c).iter())
         .fold(1e-6_f64, |m, x| m.max(x.abs()));
-    let (lo_x, hi_x) = nice_bounds(-1.1 * extent, 1.1 * extent);
+    // Round the half-width up to 1, 2 or 5 times a power of ten: a growing motion changes the
+    // axes (and the page height, which follows the width) only at those steps.
+    let half_width = one_two_five(1.1 * extent);
+    let (lo_x, hi_x) = (-half_width, half_width);
     let window = 1.5 * (hi_x - lo_x);
     let page = (tau / (window / 2.0)).floor();
     let lo = ((page - 1.0) * window / 2.0).max(0.0);
@@ -244,9 +314,14 @@ pub fn spacetime(runs: &[Run], tau: f64) -> Figure {
         upto(run, tau, Column::X2),
     );
     let start = t.partition_point(|&s| s < lo);
+    // A signal received in the window left its source at most 2·extent earlier (the masses are
+    // never further apart): the rows from there on are all the signals need.
+    let from = t.partition_point(|&s| s < lo - 2.2 * extent);
     let every = ((t.len() - start) / 12).max(1);
-    let mut signals = light_signals(t, x1, upto(run, tau, Column::R1), x2, every);
-    signals.extend(light_signals(t, x2, upto(run, tau, Column::R2), x1, every));
+    let cols = |c: Column| &upto(run, tau, c)[from..];
+    let (ts, r1, r2) = (&t[from..], cols(Column::R1), cols(Column::R2));
+    let mut signals = light_signals(ts, &x1[from..], r1, &x2[from..], every);
+    signals.extend(light_signals(ts, &x2[from..], r2, &x1[from..], every));
     signals.retain(|s| s.test.1 >= lo);
     let mut fig = charts::spacetime(&t[start..], &x1[start..], &x2[start..], &signals)
         .with_x_range(lo_x, hi_x)
@@ -262,4 +337,17 @@ pub fn spacetime(runs: &[Run], tau: f64) -> Figure {
         }
     }
     fig
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn spacetime_widths_step_through_one_two_five() {
+        assert_eq!(one_two_five(0.3), 0.5);
+        assert_eq!(one_two_five(1.1), 2.0);
+        assert_eq!(one_two_five(7.0), 10.0);
+        assert_eq!(one_two_five(2.0), 2.0);
+    }
 }

@@ -13,7 +13,7 @@ use crate::charts::{
 };
 
 use super::chapter::PlotKind;
-use super::figures::{build, caption, is_slow, View};
+use super::figures::{build, caption, is_history, View};
 use super::runner::Run;
 use super::surface::Surface;
 
@@ -24,6 +24,8 @@ pub struct PlotView {
     series: Surface,
     frame: Option<Frame>,
     ranges: LiveRanges,
+    /// When it was last drawn (ms, the frame clock).
+    drawn_ms: f64,
 }
 
 fn canvas(document: &web_sys::Document, class: &str) -> Result<HtmlCanvasElement, JsValue> {
@@ -75,6 +77,7 @@ impl PlotView {
             series: Surface::new(series)?,
             frame: None,
             ranges: LiveRanges::new(),
+            drawn_ms: f64::NEG_INFINITY,
         })
     }
 
@@ -87,10 +90,10 @@ impl PlotView {
         changed
     }
 
-    /// Forgets the ranges (a new run): the next draw lays the axes out afresh.
+    /// Forgets the ranges (a new run). The axes on the canvas stay until the new run's ranges
+    /// differ from them: recomputing a figure with the same ranges redraws no text.
     pub fn reset(&mut self) {
         self.ranges.reset();
-        self.frame = None;
     }
 
     /// Settles the figure's ranges; true when the axes must be redrawn. A fixed range is kept
@@ -125,12 +128,23 @@ impl PlotView {
             .fill_text("Too small to plot: widen the window.", 8.0, 20.0)
     }
 
-    /// Redraws the plot for the runs at cursor `tau`. Slow plots (analysis of the whole
-    /// recording) are only rebuilt when `slow_due`.
-    pub fn draw(&mut self, runs: &[Run], view: &View, slow_due: bool) -> Result<(), JsValue> {
-        if is_slow(self.kind) && !slow_due && self.frame.is_some() {
-            return Ok(());
+    /// Whether this plot shows the whole recording (refreshed a few times a second).
+    pub fn is_history(&self) -> bool {
+        is_history(self.kind)
+    }
+
+    /// When it was last drawn (ms), or -inf if its canvases hold nothing valid.
+    pub fn drawn_ms(&self) -> f64 {
+        if self.frame.is_some() {
+            self.drawn_ms
+        } else {
+            f64::NEG_INFINITY
         }
+    }
+
+    /// Redraws the plot for the runs as `view` shows them, at frame time `now_ms`.
+    pub fn draw(&mut self, runs: &[Run], view: &View, now_ms: f64) -> Result<(), JsValue> {
+        self.drawn_ms = now_ms;
         let theme = Theme::light().with_scale(self.axes.dpr);
         let mut fig = build(self.kind, runs, view);
         let grew = self.fit_ranges(&mut fig);

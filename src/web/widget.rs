@@ -17,8 +17,11 @@ use super::scene::{draw_scene, LANE_PX};
 use super::settings::Settings;
 use super::surface::Surface;
 
-/// Readouts and slow plots (spectrum, envelope) refresh at most this often while playing (ms).
-const SLOW_REFRESH_MS: f64 = 150.0;
+/// Readouts refresh at most this often while playing (ms).
+const READOUT_MS: f64 = 150.0;
+/// Each plot of the whole recording refreshes at most this often while playing (ms), and at
+/// most one of them per frame, so their analyses never pile up on one frame.
+const HISTORY_MS: f64 = 500.0;
 
 fn js_error(e: SpringsError) -> JsValue {
     js_sys::Error::new(&e.to_string()).into()
@@ -34,7 +37,7 @@ pub struct Widget {
     plots: Vec<PlotView>,
     /// Something changed that the canvases do not show yet.
     dirty: bool,
-    last_slow_ms: f64,
+    last_readout_ms: f64,
     shown: Readouts,
 }
 
@@ -66,7 +69,7 @@ impl Widget {
             scene,
             plots,
             dirty: true,
-            last_slow_ms: f64::NEG_INFINITY,
+            last_readout_ms: f64::NEG_INFINITY,
             shown: Readouts::default(),
         };
         widget.size_scene()?;
@@ -81,15 +84,25 @@ impl Widget {
         if !(moved || resized || self.dirty) {
             return Ok(());
         }
-        let slow_due =
-            self.dirty || now_ms - self.last_slow_ms >= SLOW_REFRESH_MS || !self.runner.playing();
+        // Paused, or something changed: draw everything now. Playing: every plot of the
+        // present, and the stalest plot of the whole recording if it is due.
+        let all = self.dirty || resized || !self.runner.playing();
+        let stalest = self
+            .plots
+            .iter()
+            .enumerate()
+            .filter(|(_, p)| p.is_history() && now_ms - p.drawn_ms() >= HISTORY_MS)
+            .min_by(|a, b| a.1.drawn_ms().total_cmp(&b.1.drawn_ms()))
+            .map(|(i, _)| i);
         let view = self.runner.view();
         draw_scene(&self.scene, self.runner.runs(), view.tau)?;
-        for plot in &mut self.plots {
-            plot.draw(self.runner.runs(), &view, slow_due)?;
+        for (i, plot) in self.plots.iter_mut().enumerate() {
+            if all || !plot.is_history() || stalest == Some(i) {
+                plot.draw(self.runner.runs(), &view, now_ms)?;
+            }
         }
-        if slow_due {
-            self.last_slow_ms = now_ms;
+        if all || now_ms - self.last_readout_ms >= READOUT_MS {
+            self.last_readout_ms = now_ms;
             self.show_readouts()?;
         }
         self.dirty = false;

@@ -63,17 +63,22 @@ try {
       const w = window.relativisticSprings.widget('2');
       w.set_playing(false);
       w.load_preset('fig2.2');
-      const times = [];
-      for (const dt of ['0.005', '0.005', '0.005', '0.005', '0.005']) {
+      w.frame(performance.now());
+      const compute = [];
+      const total = [];
+      for (let i = 0; i < 7; i += 1) {
         const t0 = performance.now();
-        w.set_param('dt', dt); // recomputes the three runs
-        w.frame(performance.now()); // and draws them
-        times.push(performance.now() - t0);
+        w.set_param('dt', '0.005'); // a control moved: the three runs are recomputed
+        const t1 = performance.now();
+        w.frame(performance.now()); // and drawn, axes and all
+        const t2 = performance.now();
+        compute.push(t1 - t0);
+        total.push(t2 - t0);
       }
-      times.sort((a, b) => a - b);
-      return { runs: w.run_count(), steps: w.head_steps(), median: times[2], worst: times[4] };
+      const median = (xs) => xs.sort((a, b) => a - b)[Math.floor(xs.length / 2)];
+      return { runs: w.run_count(), steps: w.param('steps'), compute: median(compute), total: median(total), worst: Math.max(...total) };
     });
-    console.log(`figure 2.2 (${result.runs} runs x ${result.steps} steps): recompute + first frame, median ${result.median.toFixed(1)} ms, worst ${result.worst.toFixed(1)} ms of 5 (target < 50 ms)`);
+    console.log(`figure 2.2 (${result.runs} runs x ${result.steps} steps, thesis scheme): recompute ${result.compute.toFixed(1)} ms, with the first frame drawn ${result.total.toFixed(1)} ms (medians of 7; worst ${result.worst.toFixed(1)} ms; target < 50 ms)`);
     await context.close();
   }
 
