@@ -97,7 +97,7 @@ pub fn envelope(runs: &[Run], tau: f64) -> Figure {
     let (law, star) = growth_law(main, tau).map_or((Vec::new(), None), |(l, s)| (l, Some(s)));
     let mut fig = charts::amplitude_envelope(&envelope_of(main, tau), &law, star);
     for (i, run) in runs.iter().enumerate().skip(1) {
-        let style = SeriesStyle::solid(i + 1)
+        let style = SeriesStyle::solid(i)
             .with_marker(Marker::Circle)
             .with_width(1.2);
         fig.series.push(Series::new(
@@ -106,15 +106,16 @@ pub fn envelope(runs: &[Run], tau: f64) -> Figure {
             style,
         ));
         if let Some((law, _)) = growth_law(run, tau) {
-            fig.series.push(Series::new(
-                "",
-                law,
-                SeriesStyle::dashed(i + 1).with_width(1.0),
-            ));
+            fig.series
+                .push(Series::new("", law, SeriesStyle::dashed(i).with_width(1.0)));
         }
     }
     if runs.len() > 1 {
+        // Each run in its own colour (as in every plot), its growth law dashed in the same.
         fig.series[0].label = runs[0].spec.label.clone();
+        if let Some(law) = fig.series.get_mut(1) {
+            law.style = SeriesStyle::dashed(0).with_width(1.0);
+        }
         fig.y_range = None; // the runs differ by orders of magnitude: fit them all
     }
     fig
@@ -145,13 +146,16 @@ pub fn spectrum(runs: &[Run], tau: f64) -> Figure {
     fig.y_label = "power (peak = 1)".into();
     for (i, run) in runs.iter().enumerate().skip(1) {
         if let Some((f, p, _)) = spectrum_of(run, tau) {
-            let c = Curve::xy(&run.spec.label, &f, &p)
-                .styled(SeriesStyle::solid(i + 1).with_width(1.2));
-            fig.series.push(c.to_series(SeriesStyle::solid(i + 1)));
+            let c =
+                Curve::xy(&run.spec.label, &f, &p).styled(SeriesStyle::solid(i).with_width(1.2));
+            fig.series.push(c.to_series(SeriesStyle::solid(i)));
         }
     }
     if runs.len() > 1 {
         fig.series[0].label = runs[0].spec.label.clone();
+        if let Some(peak) = fig.series.get_mut(1) {
+            peak.style.colour = 0; // the main run's peak, in the main run's colour
+        }
     }
     fig
 }
@@ -181,7 +185,7 @@ pub fn delay(runs: &[Run], tau: f64) -> Figure {
             lag(run, Column::R1),
             run_style(i, run),
         ));
-        if i == 0 {
+        if runs.len() == 1 {
             lags.push((
                 named("mass 2: τ − r₂"),
                 lag(run, Column::R2),
