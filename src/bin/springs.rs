@@ -4,13 +4,23 @@
 //! buffered stdout, one line on stderr for an error, the exit code, and a panic hook that turns
 //! an internal bug into one line too (never a backtrace, whatever `RUST_BACKTRACE` says).
 
+#[cfg(not(target_arch = "wasm32"))]
 use relativistic_springs::cli;
+#[cfg(not(target_arch = "wasm32"))]
 use std::io::{self, BufWriter, Write};
+#[cfg(not(target_arch = "wasm32"))]
 use std::process::ExitCode;
 
+/// The tool is native only; `wasm-pack test` still compiles every target for wasm32, so there
+/// the binary is an empty program.
+#[cfg(target_arch = "wasm32")]
+fn main() {}
+
 /// Exit code for an internal error (a bug): distinct from 1 (run failed) and 2 (bad arguments).
+#[cfg(not(target_arch = "wasm32"))]
 const EXIT_INTERNAL: i32 = 70;
 
+#[cfg(not(target_arch = "wasm32"))]
 fn main() -> ExitCode {
     std::panic::set_hook(Box::new(|info| {
         let _ = writeln!(
@@ -37,6 +47,7 @@ fn main() -> ExitCode {
 }
 
 /// Joins a multi-line panic message into one line.
+#[cfg(not(target_arch = "wasm32"))]
 fn one_line(s: &str) -> String {
     s.split_whitespace().collect::<Vec<_>>().join(" ")
 }
