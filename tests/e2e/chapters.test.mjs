@@ -196,3 +196,26 @@ test('HiDPI and a phone-sized screen: sharp canvases, no sideways scrolling', as
   assert.deepEqual(errors, []);
   await context.close();
 });
+
+test('a hidden tab pauses the model and showing it again resumes without a catch-up burst', async () => {
+  const { page, problems, context } = await openPage(site.browser, `${site.origin}/?chapter=1`);
+  await waitReady(page);
+  await setPlaying(page, '1', true);
+  const setHidden = (hidden) => page.evaluate((h) => {
+    Object.defineProperty(document, 'hidden', { value: h, configurable: true });
+    document.dispatchEvent(new Event('visibilitychange'));
+  }, hidden);
+  await setHidden(true);
+  assert.equal(await playing(page, '1'), false, 'paused while hidden');
+  const t0 = await page.evaluate(() => window.relativisticSprings.widget('1').tau());
+  await page.waitForTimeout(1500);
+  assert.equal(await page.evaluate(() => window.relativisticSprings.widget('1').tau()), t0, 'nothing runs while hidden');
+  await setHidden(false);
+  assert.equal(await playing(page, '1'), true, 'resumed when shown');
+  await page.waitForTimeout(100);
+  const t1 = await page.evaluate(() => window.relativisticSprings.widget('1').tau());
+  // 100 ms at 2 tau/s is 0.2 tau; the 1.5 s hidden must not be caught up (that would be 3 tau).
+  assert.ok(t1 > t0 && t1 - t0 < 1.0, `resumed cleanly (${t0} -> ${t1})`);
+  assert.deepEqual(real(problems), []);
+  await context.close();
+});
