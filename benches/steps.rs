@@ -42,15 +42,16 @@ impl Case {
 }
 
 /// The workloads: the one-mass models at a = 1 over 10^6 steps; the two-mass ones on the
-/// thesis's own figure runs (2.2b: a = 0.01, dt = 0.005, 35 000 steps; 3.2: a = 0.5,
-/// dt = 0.001, 30 000 steps), which stay below the blow-up of the delayed model.
+/// thesis's own figure runs (2.2a: a = 0.001, dt = 0.005, 35 000 steps; 3.2: a = 0.5,
+/// dt = 0.001, 30 000 steps), which every method completes.
 fn cases(quick: bool) -> Vec<Case> {
     let scale = if quick { 10 } else { 1 };
     let mut out = Vec::new();
     for &model in Model::ALL {
         let (a, dt, steps) = match model {
             Model::Classical | Model::Relativistic => (1.0, 0.001, 1_000_000 / scale),
-            Model::Delayed => (0.01, 0.005, 35_000),
+            // Fig. 2.2 (a): the thesis scheme stays below light speed over the whole run.
+            Model::Delayed => (0.001, 0.005, 35_000),
             Model::Combined => (0.5, 0.001, 30_000),
         };
         let stiffnesses: &[Stiffness] = if model.is_relativistic() {
@@ -77,44 +78,94 @@ fn cases(quick: bool) -> Vec<Case> {
     out
 }
 
-/// Runs a case once; returns the wall time of the stepping alone.
-fn time_once(case: &Case) -> Result<Duration, String> {
-    let mut sim = Simulation::new(&case.params()).map_err(|e| e.to_string())?;
-    let start = Instant::now();
-    sim.advance(case.steps).map_err(|e| e.to_string())?;
-    let elapsed = start.elapsed();
-    black_box(sim.sample());
-    Ok(elapsed)
+/// CPU time this thread has run, from /proc/thread-self/schedstat (Linux). On a shared
+/// machine it excludes the time other processes held the core; its granularity can be a
+/// scheduler tick (4 ms here), so it is only read over long stretches.
+fn thread_cpu_time() -> Option<Duration> {
+    let stat = std::fs::read_to_string("/proc/thread-self/schedstat").ok()?;
+    let ns: u64 = stat.split_whitespace().next()?.parse().ok()?;
+    Some(Duration::from_nanos(ns))
 }
 
-/// Steps per second of a case: repeats until `budget` is used (at least 3 runs), keeps the best.
-fn steps_per_second(case: &Case, budget: Duration) -> Result<f64, String> {
-    let mut best = Duration::MAX;
-    let mut spent = Duration::ZERO;
-    let mut runs = 0;
+/// Repeated runs of one workload: how many, their total thread CPU time, their best wall time.
+struct Measured {
+    runs: u32,
+    cpu_total: Option<Duration>,
+    best_wall: Duration,
+}
+
+impl Measured {
+    /// Steps per second of CPU time (over all runs) and of wall time (best run).
+    fn rates(&self, steps: u64) -> (Option<f64>, f64) {
+        let total = steps as f64 * f64::from(self.runs);
+        let cpu = self
+            .cpu_total
+            .filter(|d| !d.is_zero())
+            .map(|d| total / d.as_secs_f64());
+        (cpu, steps as f64 / self.best_wall.as_secs_f64().max(1e-9))
+    }
+
+    /// Mean CPU time of one run (best wall time if CPU time is unavailable).
+    fn per_run(&self) -> Duration {
+        self.cpu_total
+            .filter(|d| !d.is_zero())
+            .map_or(self.best_wall, |d| d / self.runs)
+    }
+}
+
+/// Repeats `run` (which times its own stepping and returns the wall time) until `budget` of
+/// wall time is spent and at least 3 runs are done.
+fn measure(
+    budget: Duration,
+    mut run: impl FnMut() -> Result<Duration, String>,
+) -> Result<Measured, String> {
+    let cpu0 = thread_cpu_time();
+    let (mut runs, mut spent, mut best_wall) = (0, Duration::ZERO, Duration::MAX);
     while runs < 3 || spent < budget {
-        let t = time_once(case)?;
-        best = best.min(t);
-        spent += t;
+        let wall = run()?;
+        best_wall = best_wall.min(wall);
+        spent += wall;
         runs += 1;
     }
-    Ok(case.steps as f64 / best.as_secs_f64())
+    let cpu_total = thread_cpu_time()
+        .zip(cpu0)
+        .map(|(b, a)| b.saturating_sub(a));
+    Ok(Measured {
+        runs,
+        cpu_total,
+        best_wall,
+    })
+}
+
+/// Steps a fresh simulation `steps` times; returns the wall time of the stepping alone.
+fn run_steps(p: &Params, steps: u64) -> Result<Duration, String> {
+    let mut sim = Simulation::new(p).map_err(|e| e.to_string())?;
+    let start = Instant::now();
+    sim.advance(steps).map_err(|e| e.to_string())?;
+    let wall = start.elapsed();
+    black_box(sim.sample());
+    Ok(wall)
 }
 
 fn print_throughput(quick: bool) {
     let budget = Duration::from_millis(if quick { 50 } else { 700 });
     println!("## Steps per second (best of repeats, one thread)\n");
-    println!("| model | method | resolves to | a | dt | steps/run | M steps/s |");
-    println!("|---|---|---|---|---|---|---|");
+    println!("| model | method | resolves to | a | dt | steps/run | M steps/s (CPU) | M steps/s (wall) |");
+    println!("|---|---|---|---|---|---|---|---|");
     for case in cases(quick) {
         let resolved = case
             .params()
             .resolved_method()
             .map(|m| m.to_string())
             .unwrap_or_default();
-        let rate = match steps_per_second(&case, budget) {
-            Ok(r) => format!("{:.2}", r / 1e6),
-            Err(e) => format!("failed: {e}"),
+        let measured = measure(budget, || run_steps(&case.params(), case.steps));
+        let rate = match measured.map(|m| m.rates(case.steps)) {
+            Ok((cpu, wall)) => format!(
+                "{} | {:.2}",
+                cpu.map_or("-".into(), |r| format!("{:.2}", r / 1e6)),
+                wall / 1e6
+            ),
+            Err(e) => format!("failed: {e} | -"),
         };
         println!(
             "| {} | {} | {resolved} | {} | {} | {} | {rate} |",
@@ -128,8 +179,15 @@ fn print_throughput(quick: bool) {
     println!();
 }
 
-/// x1 at time `tau` of a run with step `dt` (tau/dt must be whole), and the stepping time.
-fn x1_at(base: &Params, dt: f64, method: Method, tau: f64) -> Result<(f64, Duration), String> {
+/// x1 at time `tau` of a run with step `dt` (tau/dt must be whole), and the CPU time of one
+/// run (measured over repeats for at least `budget`).
+fn x1_at(
+    base: &Params,
+    dt: f64,
+    method: Method,
+    tau: f64,
+    budget: Duration,
+) -> Result<(f64, Duration), String> {
     let p = Params {
         dt,
         method,
@@ -137,16 +195,17 @@ fn x1_at(base: &Params, dt: f64, method: Method, tau: f64) -> Result<(f64, Durat
     };
     let steps = (tau / dt).round() as u64;
     let mut sim = Simulation::new(&p).map_err(|e| e.to_string())?;
-    let start = Instant::now();
     sim.advance(steps).map_err(|e| e.to_string())?;
-    Ok((sim.sample().x1, start.elapsed()))
+    let measured = measure(budget, || run_steps(&p, steps))?;
+    Ok((sim.sample().x1, measured.per_run()))
 }
 
 /// Work against error on one model: the thesis scheme and the accurate one at halving dt,
 /// against a converged accurate run at dt = 1e-4 (its own error estimated against 2e-4).
 fn print_work_error(title: &str, base: &Params, tau: f64, quick: bool) {
-    let reference = x1_at(base, 1e-4, Method::Accurate, tau);
-    let check = x1_at(base, 2e-4, Method::Accurate, tau);
+    let once = Duration::ZERO;
+    let reference = x1_at(base, 1e-4, Method::Accurate, tau, once);
+    let check = x1_at(base, 2e-4, Method::Accurate, tau, once);
     let (Ok((x_ref, _)), Ok((x_chk, _))) = (reference, check) else {
         println!("{title}: the reference run failed\n");
         return;
@@ -157,8 +216,9 @@ fn print_work_error(title: &str, base: &Params, tau: f64, quick: bool) {
          |x1(dt = 2e-4) - x1(dt = 1e-4)| = {:.1e}.\n",
         (x_chk - x_ref).abs()
     );
-    println!("| method | dt | steps | time (ms) | error abs(x1 - x1_ref) |");
+    println!("| method | dt | steps | CPU time (ms) | error abs(x1 - x1_ref) |");
     println!("|---|---|---|---|---|");
+    let budget = Duration::from_millis(if quick { 20 } else { 300 });
     let dts: &[f64] = if quick {
         &[0.02, 0.01]
     } else {
@@ -166,7 +226,7 @@ fn print_work_error(title: &str, base: &Params, tau: f64, quick: bool) {
     };
     for method in [Method::Thesis, Method::Accurate] {
         for &dt in dts {
-            let line = match x1_at(base, dt, method, tau) {
+            let line = match x1_at(base, dt, method, tau, budget) {
                 Ok((x, t)) => format!("{:.3} | {:.2e}", t.as_secs_f64() * 1e3, (x - x_ref).abs()),
                 Err(e) => format!("- | failed: {e}"),
             };
