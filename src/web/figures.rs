@@ -2,7 +2,7 @@
 //! (exact periods, crossings, envelope, spectrum, growth law) laid over them. Builds plain
 //! `charts::Figure`s; drawing them is `plots.rs`'s job.
 
-use crate::charts::{self, line_figure, Curve, Figure, Marker, Series, SeriesStyle};
+use crate::charts::{self, line_figure, reduce_xy, Curve, Figure, Marker, Series, SeriesStyle};
 use crate::trace::Column;
 
 use super::chapter::PlotKind;
@@ -11,7 +11,7 @@ use super::runner::Run;
 /// The caption (and accessible name) of a plot.
 pub fn caption(kind: PlotKind) -> &'static str {
     match kind {
-        PlotKind::Position => "Positions against time (mass 2 thinner; comparison runs dashed).",
+        PlotKind::Position => "Positions against time (with several runs: mass 2 thinner, comparison runs dashed).",
         PlotKind::Velocity => "Velocities against time; the grey lines are light speed, ±c.",
         PlotKind::Energy => "Energy: its change since release (relative to it when runs are compared).",
         PlotKind::Phase => "Phase portrait: position against momentum (velocity for Newtonian models).",
@@ -26,11 +26,18 @@ pub fn caption(kind: PlotKind) -> &'static str {
     }
 }
 
-/// Plots built from an analysis of the whole recording, refreshed a few times a second.
-pub fn is_slow(kind: PlotKind) -> bool {
+/// Plots of the whole recording (trends and analyses): refreshed a few times a second, one per
+/// frame, while the plots of the present (position, velocity, phase, spacetime) follow every
+/// frame.
+pub fn is_history(kind: PlotKind) -> bool {
     matches!(
         kind,
-        PlotKind::Envelope | PlotKind::Spectrum | PlotKind::HalfPeriod | PlotKind::PeriodAmplitude
+        PlotKind::Energy
+            | PlotKind::Delay
+            | PlotKind::Envelope
+            | PlotKind::Spectrum
+            | PlotKind::HalfPeriod
+            | PlotKind::PeriodAmplitude
     )
 }
 
@@ -38,6 +45,58 @@ pub fn is_slow(kind: PlotKind) -> bool {
 pub fn upto(run: &Run, tau: f64, column: Column) -> &[f64] {
     let end = run.row_at(tau) + 1;
     &run.trace.column(column)[..end]
+}
+
+/// Pixel columns a plot of the whole recording is reduced to before it is built: more than
+/// any plot is wide in device pixels, so the drawn envelope is exact, and the figure (its
+/// ranges, its final reduction) then handles a few thousand points however long the run.
+const HISTORY_COLUMNS: u32 = 2048;
+
+/// Columns `x`, `y` reduced to [`HISTORY_COLUMNS`] columns over their own x span (min and
+/// max kept per column), as two columns again.
+pub fn history(x: &[f64], y: &[f64]) -> (Vec<f64>, Vec<f64>) {
+    let span = match (x.first(), x.last()) {
+        (Some(&a), Some(&b)) if b > a => (a, b),
+        _ => return (x.to_vec(), y.to_vec()),
+    };
+    reduce_xy(x, y, span, HISTORY_COLUMNS).into_iter().unzip()
+}
+
+/// What the plots show: the cursor time, and the time window of the time plots (whole
+/// figures for fixed-length runs; pages that move on by half a window for open runs, so their
+/// axes change rarely and a long run stays readable).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct View {
+    /// Cursor time: nothing after it is shown.
+    pub tau: f64,
+    /// Start of the time plots' window.
+    pub from: f64,
+    /// End of the time plots' window.
+    pub to: f64,
+}
+
+/// Most points a phase portrait draws (its segments are long: they cost fill, not count).
+const PHASE_POINTS: usize = 1500;
+
+/// The rows of `run` in the view's window up to its cursor: a column's slice.
+pub fn span<'a>(run: &'a Run, view: &View, column: Column) -> &'a [f64] {
+    let end = run.row_at(view.tau) + 1;
+    let start = run.trace.column(Column::Tau)[..end].partition_point(|&t| t < view.from);
+    &run.trace.column(column)[start..end]
+}
+
+/// Keeps at most `max` points, evenly spaced, always including the last.
+fn thin(points: Vec<(f64, f64)>, max: usize) -> Vec<(f64, f64)> {
+    if points.len() <= max {
+        return points;
+    }
+    let every = points.len().div_ceil(max);
+    let last = points[points.len() - 1];
+    let mut out: Vec<(f64, f64)> = points.into_iter().step_by(every).collect();
+    if out.last() != Some(&last) {
+        out.push(last);
+    }
+    out
 }
 
 /// A run's style: palette colour by index, dashed if it is a comparison run.
@@ -50,32 +109,44 @@ pub fn run_style(i: usize, run: &Run) -> SeriesStyle {
     style.with_width(1.6)
 }
 
-fn xy(run: &Run, tau: f64, x: Column, y: Column) -> Vec<(f64, f64)> {
-    let (xs, ys) = (upto(run, tau, x), upto(run, tau, y));
+fn xy(run: &Run, view: &View, x: Column, y: Column) -> Vec<(f64, f64)> {
+    let (xs, ys) = (span(run, view, x), span(run, view, y));
     xs.iter().copied().zip(ys.iter().copied()).collect()
 }
 
-/// A per-run time plot of column `c1` (and `c2` for two-mass runs, thinner), with a marker
-/// at the cursor on each run's main curve (so the series layer always shows the present).
-fn time_plot(title: &str, y_label: &str, runs: &[Run], tau: f64, c1: Column, c2: Column) -> Figure {
+/// A per-run time plot of column `c1` (and `c2` for two-mass runs, thinner) over the view's
+/// window, with a marker at the cursor on each run's main curve (so the series layer always
+/// shows the present).
+fn time_plot(
+    title: &str,
+    y_label: &str,
+    runs: &[Run],
+    view: &View,
+    c1: Column,
+    c2: Column,
+) -> Figure {
     let mut curves = Vec::new();
+    let single_pair = matches!(runs, [run] if run.spec.params.is_two_mass());
     for (i, run) in runs.iter().enumerate() {
-        let t = upto(run, tau, Column::Tau);
+        let t = span(run, view, Column::Tau);
         let style = run_style(i, run);
-        curves.push(Curve::xy(&run.spec.label, t, upto(run, tau, c1)).styled(style));
+        if single_pair {
+            // One pair of masses: each mass in its own colour, named in the legend.
+            curves.push(Curve::xy("mass 1", t, span(run, view, c1)).styled(style));
+            let second = SeriesStyle::solid(1).with_width(1.2);
+            curves.push(Curve::xy("mass 2", t, span(run, view, c2)).styled(second));
+            continue;
+        }
+        curves.push(Curve::xy(&run.spec.label, t, span(run, view, c1)).styled(style));
         if run.spec.params.is_two_mass() {
-            curves.push(Curve::xy("", t, upto(run, tau, c2)).styled(style.with_width(0.8)));
+            curves.push(Curve::xy("", t, span(run, view, c2)).styled(style.with_width(0.8)));
         }
     }
-    let mut fig = line_figure(title, "time τ", y_label, &curves).with_legend(runs.len() > 1);
-    now_markers(&mut fig, runs, tau, c1);
-    fig
-}
-
-/// Appends a marker at the cursor on each run's curve of `y` against time.
-fn now_markers(fig: &mut Figure, runs: &[Run], tau: f64, y: Column) {
+    let mut fig = line_figure(title, "time τ", y_label, &curves)
+        .with_legend(runs.len() > 1 || single_pair)
+        .with_x_range(view.from, view.to);
     for (i, run) in runs.iter().enumerate() {
-        if let Some(p) = xy(run, tau, Column::Tau, y).last().copied() {
+        if let Some(p) = xy(run, view, Column::Tau, c1).last().copied() {
             fig.series.push(Series::new(
                 "",
                 vec![p],
@@ -83,12 +154,14 @@ fn now_markers(fig: &mut Figure, runs: &[Run], tau: f64, y: Column) {
             ));
         }
     }
+    fig
 }
 
 /// Energy: E − E₀ for one run (the charts' energy plot); E/E₀ per run when several are compared.
 fn energy(runs: &[Run], tau: f64) -> Figure {
     if let [run] = runs {
-        let mut fig = charts::energy(upto(run, tau, Column::Tau), upto(run, tau, Column::Energy));
+        let (t, e) = history(upto(run, tau, Column::Tau), upto(run, tau, Column::Energy));
+        let mut fig = charts::energy(&t, &e);
         let now = fig.series.first().and_then(|s| s.points.last().copied());
         if let Some(p) = now {
             fig.series.push(Series::new(
@@ -99,21 +172,19 @@ fn energy(runs: &[Run], tau: f64) -> Figure {
         }
         return fig;
     }
-    let ratios: Vec<Vec<f64>> = runs
+    let ratios: Vec<(Vec<f64>, Vec<f64>)> = runs
         .iter()
         .map(|run| {
-            let e = upto(run, tau, Column::Energy);
+            let (t, e) = history(upto(run, tau, Column::Tau), upto(run, tau, Column::Energy));
             let e0 = e.first().copied().filter(|v| *v != 0.0).unwrap_or(1.0);
-            e.iter().map(|v| v / e0).collect()
+            (t, e.iter().map(|v| v / e0).collect())
         })
         .collect();
     let curves: Vec<Curve> = runs
         .iter()
         .zip(&ratios)
         .enumerate()
-        .map(|(i, (run, r))| {
-            Curve::xy(&run.spec.label, upto(run, tau, Column::Tau), r).styled(run_style(i, run))
-        })
+        .map(|(i, (run, (t, r)))| Curve::xy(&run.spec.label, t, r).styled(run_style(i, run)))
         .collect();
     let mut fig = line_figure("Energy relative to release", "time τ", "E / E₀", &curves);
     let ends: Vec<(usize, (f64, f64))> = fig
@@ -131,8 +202,9 @@ fn energy(runs: &[Run], tau: f64) -> Figure {
     fig
 }
 
-/// Phase portrait of mass 1: (x, p) for relativistic models, (x, v) otherwise; one orbit per run.
-fn phase(runs: &[Run], tau: f64) -> Figure {
+/// Phase portrait of mass 1 over the view's window: (x, p) for relativistic models, (x, v)
+/// otherwise; one orbit per run, thinned, with the present marked.
+fn phase(runs: &[Run], view: &View) -> Figure {
     let relativistic = runs
         .first()
         .is_some_and(|r| r.spec.params.model.is_relativistic());
@@ -141,24 +213,20 @@ fn phase(runs: &[Run], tau: f64) -> Figure {
     } else {
         (Column::V1, "velocity v₁")
     };
-    if let [run] = runs {
-        return charts::phase_portrait(upto(run, tau, Column::X1), upto(run, tau, col), label);
-    }
+    let orbits: Vec<Vec<(f64, f64)>> = runs
+        .iter()
+        .map(|run| thin(xy(run, view, Column::X1, col), PHASE_POINTS))
+        .collect();
     let curves: Vec<Curve> = runs
         .iter()
+        .zip(&orbits)
         .enumerate()
-        .map(|(i, run)| {
-            Curve::xy(
-                &run.spec.label,
-                upto(run, tau, Column::X1),
-                upto(run, tau, col),
-            )
-            .styled(run_style(i, run))
-        })
+        .map(|(i, (run, orbit))| Curve::pairs(&run.spec.label, orbit).styled(run_style(i, run)))
         .collect();
-    let mut fig = line_figure("Phase portrait", "position x₁", label, &curves);
-    for (i, run) in runs.iter().enumerate() {
-        if let Some(p) = xy(run, tau, Column::X1, col).last().copied() {
+    let mut fig =
+        line_figure("Phase portrait", "position x₁", label, &curves).with_legend(runs.len() > 1);
+    for (i, orbit) in orbits.iter().enumerate() {
+        if let Some(p) = orbit.last().copied() {
             fig.series.push(Series::new(
                 "",
                 vec![p],
@@ -169,25 +237,26 @@ fn phase(runs: &[Run], tau: f64) -> Figure {
     fig
 }
 
-/// Builds the figure of one plot for the runs at cursor `tau`.
-pub fn build(kind: PlotKind, runs: &[Run], tau: f64) -> Figure {
+/// Builds the figure of one plot for the runs as `view` shows them.
+pub fn build(kind: PlotKind, runs: &[Run], view: &View) -> Figure {
     use super::figures_analysis as an;
+    let tau = view.tau;
     match kind {
         PlotKind::Position => {
-            time_plot("Position", "position x", runs, tau, Column::X1, Column::X2)
+            time_plot("Position", "position x", runs, view, Column::X1, Column::X2)
         }
         PlotKind::Velocity => {
             let fig = time_plot(
                 "Velocity",
                 "velocity v / c",
                 runs,
-                tau,
+                view,
                 Column::V1,
                 Column::V2,
             );
             let fast = runs
                 .iter()
-                .any(|r| upto(r, tau, Column::V1).iter().any(|v| v.abs() > 0.5));
+                .any(|r| span(r, view, Column::V1).iter().any(|v| v.abs() > 0.5));
             if fast {
                 fig.with_hline(1.0, "c").with_hline(-1.0, "−c")
             } else {
@@ -195,12 +264,57 @@ pub fn build(kind: PlotKind, runs: &[Run], tau: f64) -> Figure {
             }
         }
         PlotKind::Energy => energy(runs, tau),
-        PlotKind::Phase => phase(runs, tau),
+        PlotKind::Phase => phase(runs, view),
         PlotKind::PeriodAmplitude => an::period_amplitude(runs, tau),
         PlotKind::Envelope => an::envelope(runs, tau),
         PlotKind::Spectrum => an::spectrum(runs, tau),
         PlotKind::Delay => an::delay(runs, tau),
         PlotKind::HalfPeriod => an::half_period(runs, tau),
         PlotKind::Spacetime => an::spacetime(runs, tau),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::web::chapter::Chapter;
+    use crate::web::runner::Runner;
+    use crate::web::settings::Settings;
+
+    #[test]
+    fn every_plot_of_every_chapter_builds_at_release_and_later() {
+        for chapter in [
+            Chapter::Intro,
+            Chapter::Relativistic,
+            Chapter::Delayed,
+            Chapter::Combined,
+            Chapter::Closing,
+        ] {
+            let mut runner = Runner::new(Settings::new(chapter).runs(), 0).expect("runs");
+            for steps in [0, 2000] {
+                runner.advance_live(steps);
+                for &kind in chapter.plots() {
+                    let fig = build(kind, runner.runs(), &runner.view());
+                    let points: usize = fig.series.iter().map(|s| s.points.len()).sum();
+                    let needs_data = kind == PlotKind::Spectrum && steps == 0; // 16 rows at least
+                    assert!(
+                        points > 0 || needs_data,
+                        "{chapter:?} {kind:?} after {steps} steps: no points"
+                    );
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn history_keeps_the_extremes_of_a_long_column() {
+        let x: Vec<f64> = (0..100_000).map(f64::from).collect();
+        let y: Vec<f64> = x.iter().map(|t| (t * 0.37).sin()).collect();
+        let (hx, hy) = history(&x, &y);
+        assert!(hx.len() <= 4 * HISTORY_COLUMNS as usize + 8, "{}", hx.len());
+        let max = hy.iter().copied().fold(f64::MIN, f64::max);
+        let true_max = y.iter().copied().fold(f64::MIN, f64::max);
+        assert_eq!(max, true_max);
+        assert_eq!((hx[0], *hx.last().expect("points")), (0.0, 99_999.0));
     }
 }

@@ -8,11 +8,12 @@ use wasm_bindgen::{JsCast, JsValue};
 use web_sys::{Element, HtmlCanvasElement};
 
 use crate::charts::{
-    draw_axes, draw_series, reduce_to_columns, ChartError, Frame, LiveRanges, Theme,
+    data_bounds, draw_axes, draw_series, reduce_to_columns, ChartError, Figure, Frame,
+    GrowingRange, LiveRanges, Theme,
 };
 
 use super::chapter::PlotKind;
-use super::figures::{build, caption, is_slow};
+use super::figures::{build, caption, is_history, View};
 use super::runner::Run;
 use super::surface::Surface;
 
@@ -23,6 +24,8 @@ pub struct PlotView {
     series: Surface,
     frame: Option<Frame>,
     ranges: LiveRanges,
+    /// When it was last drawn (ms, the frame clock).
+    drawn_ms: f64,
 }
 
 fn canvas(document: &web_sys::Document, class: &str) -> Result<HtmlCanvasElement, JsValue> {
@@ -31,6 +34,16 @@ fn canvas(document: &web_sys::Document, class: &str) -> Result<HtmlCanvasElement
         .dyn_into::<HtmlCanvasElement>()?;
     canvas.set_class_name(class);
     Ok(canvas)
+}
+
+/// Grows `range` to hold `bounds`, unless they are a single value (a run's first sample): a
+/// range grown around one value would be arbitrary and, never shrinking, would stay so.
+fn grow(range: &mut GrowingRange, bounds: Option<(f64, f64)>) {
+    if let Some((lo, hi)) = bounds {
+        if hi - lo > 1e-12 * lo.abs().max(hi.abs()) {
+            range.update(lo, hi);
+        }
+    }
 }
 
 fn js(e: impl std::fmt::Display) -> JsValue {
@@ -64,6 +77,7 @@ impl PlotView {
             series: Surface::new(series)?,
             frame: None,
             ranges: LiveRanges::new(),
+            drawn_ms: f64::NEG_INFINITY,
         })
     }
 
@@ -76,10 +90,26 @@ impl PlotView {
         changed
     }
 
-    /// Forgets the ranges (a new run): the next draw lays the axes out afresh.
+    /// Forgets the ranges (a new run). The axes on the canvas stay until the new run's ranges
+    /// differ from them: recomputing a figure with the same ranges redraws no text.
     pub fn reset(&mut self) {
         self.ranges.reset();
-        self.frame = None;
+    }
+
+    /// Settles the figure's ranges; true when the axes must be redrawn. A fixed range is kept
+    /// (and redrawn when it changes); an automatic one grows in nice steps and never shrinks.
+    fn fit_ranges(&mut self, fig: &mut Figure) -> bool {
+        if fig.x_range.is_none() {
+            let (x, _) = data_bounds(fig, None);
+            grow(&mut self.ranges.x, x);
+            fig.x_range = self.ranges.x.range();
+        }
+        if fig.y_range.is_none() {
+            let (_, y) = data_bounds(fig, fig.x_range);
+            grow(&mut self.ranges.y, y);
+            fig.y_range = self.ranges.y.range();
+        }
+        self.frame.as_ref().is_none_or(|f| !f.matches(fig))
     }
 
     /// A canvas too small for axes and a plot (a very narrow window) says so instead.
@@ -98,20 +128,26 @@ impl PlotView {
             .fill_text("Too small to plot: widen the window.", 8.0, 20.0)
     }
 
-    /// Redraws the plot for the runs at cursor `tau`. Slow plots (analysis of the whole
-    /// recording) are only rebuilt when `slow_due`.
-    pub fn draw(&mut self, runs: &[Run], tau: f64, slow_due: bool) -> Result<(), JsValue> {
-        if is_slow(self.kind) && !slow_due && self.frame.is_some() {
-            return Ok(());
-        }
-        let theme = Theme::light().with_scale(self.axes.dpr);
-        let mut fig = build(self.kind, runs, tau);
-        // Plots with fixed ranges redraw their axes when those change; the others grow theirs.
-        let grew = if fig.x_range.is_some() && fig.y_range.is_some() {
-            self.frame.as_ref().is_none_or(|f| !f.matches(&fig))
+    /// Whether this plot shows the whole recording (refreshed a few times a second).
+    pub fn is_history(&self) -> bool {
+        is_history(self.kind)
+    }
+
+    /// When it was last drawn (ms), or -inf if its canvases hold nothing valid.
+    pub fn drawn_ms(&self) -> f64 {
+        if self.frame.is_some() {
+            self.drawn_ms
         } else {
-            self.ranges.fit(&mut fig)
-        };
+            f64::NEG_INFINITY
+        }
+    }
+
+    /// Redraws the plot for the runs as `view` shows them, at frame time `now_ms`.
+    pub fn draw(&mut self, runs: &[Run], view: &View, now_ms: f64) -> Result<(), JsValue> {
+        self.drawn_ms = now_ms;
+        let theme = Theme::light().with_scale(self.axes.dpr);
+        let mut fig = build(self.kind, runs, view);
+        let grew = self.fit_ranges(&mut fig);
         let frame = match (&self.frame, grew) {
             (Some(frame), false) => frame.clone(),
             _ => {
