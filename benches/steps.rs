@@ -149,7 +149,7 @@ fn run_steps(p: &Params, steps: u64) -> Result<Duration, String> {
 
 fn print_throughput(quick: bool) {
     let budget = Duration::from_millis(if quick { 50 } else { 700 });
-    println!("## Steps per second (best of repeats, one thread)\n");
+    println!("## Steps per second, one thread (CPU: mean thread CPU time over the repeats; wall: best repeat)\n");
     println!("| model | method | resolves to | a | dt | steps/run | M steps/s (CPU) | M steps/s (wall) |");
     println!("|---|---|---|---|---|---|---|---|");
     for case in cases(quick) {
