@@ -21,6 +21,36 @@ impl Root {
         -self.sigma / (1.0 - self.sigma * self.source.v)
     }
 
+    /// The root for the same time and source when the test position moves by `dx` (to
+    /// `x_test`), by the second-order expansion r + r_x dx + r_xx dx^2 / 2 and a Taylor step on
+    /// the source; `None` unless the estimated third-order remainder is below `tol`, the sign
+    /// of the separation is unchanged and the source stayed below light speed.
+    #[inline]
+    pub fn shifted(&self, src: &History, t: f64, x_test: f64, dx: f64, tol: f64) -> Option<Root> {
+        let (sigma, p) = (self.sigma, self.source);
+        let closing = 1.0 - sigma * p.v;
+        let rx = -sigma / closing;
+        let rxx = sigma * p.a * rx * rx / closing;
+        let dr = dx * (rx + 0.5 * rxx * dx);
+        let r = self.r + dr;
+        let cubic = dr.abs().powi(3) * (1.0 + p.a.abs()) / (closing * closing);
+        let x = p.x + dr * (p.v + 0.5 * dr * p.a);
+        let same_side = (x_test - x) * sigma > 0.0;
+        let fine = closing > 1e-6 && cubic <= tol && same_side && r <= t;
+        if !fine || src.last_superluminal() >= r - src.spacing() {
+            return None;
+        }
+        Some(Root {
+            r,
+            source: Point {
+                x,
+                v: p.v + dr * p.a,
+                a: p.a,
+            },
+            sigma,
+        })
+    }
+
     /// dr/dt along a trajectory whose test mass moves at `v_test`.
     #[inline]
     pub fn dr_dt(&self, v_test: f64) -> f64 {
@@ -65,6 +95,31 @@ pub fn retarded_times(srcs: [&History; 2], t: f64, x_test: [f64; 2], guess: [f64
         a.unwrap_or_else(|| retarded_time(srcs[0], t, x_test[0], guess[0])),
         b.unwrap_or_else(|| retarded_time(srcs[1], t, x_test[1], guess[1])),
     ]
+}
+
+/// Both roots at time t for test positions `x_test`, from roots `near` found at the same time
+/// for test positions `x_near`: [`Root::shifted`] where it is accurate to `tol`, else the full
+/// solve from the first-order estimate.
+#[inline]
+pub fn retarded_times_near(
+    srcs: [&History; 2],
+    t: f64,
+    x_test: [f64; 2],
+    near: [Root; 2],
+    x_near: [f64; 2],
+) -> [Root; 2] {
+    let tol = tolerance(t);
+    let dx = [x_test[0] - x_near[0], x_test[1] - x_near[1]];
+    let a = near[0].shifted(srcs[0], t, x_test[0], dx[0], tol);
+    let b = near[1].shifted(srcs[1], t, x_test[1], dx[1], tol);
+    match (a, b) {
+        (Some(a), Some(b)) => [a, b],
+        _ => {
+            let guess = [0, 1].map(|i| near[i].r + near[i].dr_dx() * dx[i]);
+            let full = retarded_times(srcs, t, x_test, guess);
+            [a.unwrap_or(full[0]), b.unwrap_or(full[1])]
+        }
+    }
 }
 
 /// One evaluation at the guess and one Newton step, accepted only if its quadratic error

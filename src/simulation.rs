@@ -2,6 +2,7 @@
 //! with the events a reader should be told about (light speed passed, far lookbacks).
 
 use crate::error::SpringsError;
+use crate::history::hermite_zero;
 use crate::models::{Classical, Combined, Delayed, Relativistic};
 use crate::params::{Method, Model, Params, MAX_STEPS};
 use crate::steppers::bisect_while::NeighbourCheck;
@@ -209,7 +210,7 @@ impl Simulation {
         if d1 == 0.0 || (d0 != 0.0 && d0.signum() != d1.signum()) {
             let dt = self.params.dt;
             let slopes = (self.prev.v1 - self.prev.v2, now.v1 - now.v2);
-            self.last_zero = Some(tau - dt + dt * hermite_root(d0, d1, slopes, dt));
+            self.last_zero = Some(tau - dt + dt * hermite_zero(d0, d1, slopes.0, slopes.1, dt));
         }
         let Some(zero) = self.last_zero else { return };
         for (i, r) in [now.r1, now.r2].into_iter().enumerate() {
@@ -232,29 +233,6 @@ impl Simulation {
             self.events_dropped += 1;
         }
     }
-}
-
-/// Where in [0, 1] the cubic Hermite interpolant of d (values d0, d1, slopes s0, s1 over a step
-/// of length h) passes zero, for d0 and d1 of opposite signs (bisection, always bracketed).
-fn hermite_root(d0: f64, d1: f64, (s0, s1): (f64, f64), h: f64) -> f64 {
-    let f = |t: f64| {
-        let t2 = t * t;
-        let t3 = t2 * t;
-        (2.0 * t3 - 3.0 * t2 + 1.0) * d0
-            + (t3 - 2.0 * t2 + t) * h * s0
-            + (-2.0 * t3 + 3.0 * t2) * d1
-            + (t3 - t2) * h * s1
-    };
-    let (mut lo, mut hi) = (0.0, 1.0);
-    for _ in 0..60 {
-        let mid = 0.5 * (lo + hi);
-        if (f(mid) > 0.0) == (d0 > 0.0) {
-            lo = mid;
-        } else {
-            hi = mid;
-        }
-    }
-    0.5 * (lo + hi)
 }
 
 fn build_engine(params: &Params) -> Result<Box<dyn Engine>, SpringsError> {

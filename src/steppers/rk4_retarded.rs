@@ -5,7 +5,7 @@ use super::{Engine, Watch};
 use crate::error::SpringsError;
 use crate::history::{hermite, hermite_zero, History};
 use crate::models::TwoMass;
-use crate::retarded::{retarded_times, Root};
+use crate::retarded::{retarded_times, retarded_times_near, Root};
 use crate::simulation::Sample;
 
 /// Nodes of history kept behind the oldest retarded time still in use.
@@ -91,6 +91,13 @@ impl<M: TwoMass> RetardedRk4<M> {
         retarded_times([&self.hist[1], &self.hist[0]], t, [y[0], y[2]], guess)
     }
 
+    /// Roots at time t for state y from roots `near` at the same time for state `y_near`.
+    #[inline]
+    fn solve_near(&self, t: f64, y: &[f64; 4], near: [Root; 2], y_near: &[f64; 4]) -> [Root; 2] {
+        let srcs = [&self.hist[1], &self.hist[0]];
+        retarded_times_near(srcs, t, [y[0], y[2]], near, [y_near[0], y_near[2]])
+    }
+
     #[inline]
     fn derivs(&self, y: &[f64; 4], roots: &[Root; 2]) -> [f64; 4] {
         let m = &self.model;
@@ -122,8 +129,7 @@ impl<M: TwoMass> RetardedRk4<M> {
         let r2 = self.solve(t0 + 0.5 * hh, &y2, g2);
         let k2 = self.derivs(&y2, &r2);
         let y3 = add(&k2, 0.5 * hh);
-        let g3 = [0, 1].map(|i| r2[i].r + r2[i].dr_dx() * (y3[2 * i] - y2[2 * i]));
-        let r3 = self.solve(t0 + 0.5 * hh, &y3, g3);
+        let r3 = self.solve_near(t0 + 0.5 * hh, &y3, r2, &y2);
         let k3 = self.derivs(&y3, &r3);
         let y4 = add(&k3, hh);
         let v3 = [k3[0], k3[2]];
@@ -291,7 +297,14 @@ impl<M: TwoMass> Engine for RetardedRk4<M> {
         self.hist[0].push(out.y[0], v[0])?;
         self.hist[1].push(out.y[2], v[1])?;
         self.fast |= v[0].abs() >= 1.0 || v[1].abs() >= 1.0;
-        self.roots = self.solve(tau, &out.y, Self::end_guess(&out));
+        // Stage 4's roots serve as neighbours unless they lay in the step just taken, where the
+        // history was extrapolated then and is interpolated now.
+        self.roots = if out.roots4.iter().all(|r| r.r <= t0) {
+            let y4 = [out.x4[0], 0.0, out.x4[1], 0.0];
+            self.solve_near(tau, &out.y, out.roots4, &y4)
+        } else {
+            self.solve(tau, &out.y, Self::end_guess(&out))
+        };
         for i in 0..2 {
             self.released[i] |= self.roots[i].r >= 0.0;
         }
@@ -333,5 +346,44 @@ impl<M: TwoMass> Engine for RetardedRk4<M> {
             r1: self.roots[0].r,
             r2: self.roots[1].r,
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::models::{Combined, Delayed};
+    use crate::params::Stiffness;
+
+    fn residuals<M: TwoMass>(e: &RetardedRk4<M>) -> [f64; 2] {
+        let t = e.steps as f64 * e.h;
+        [0, 1].map(|i| {
+            let src = &e.hist[1 - i];
+            let r = e.roots[i].r;
+            t - r - (e.y[2 * i] - src.eval(r).x).abs()
+        })
+    }
+
+    #[test]
+    fn retarded_times_solve_their_equation_to_machine_precision() {
+        let mut delayed = RetardedRk4::new(Delayed, (0.3, 0.1), (-0.2, -0.3), 0.002);
+        let combined = Combined {
+            stiffness: Stiffness::Plain,
+        };
+        let mut relativistic = RetardedRk4::new(combined, (0.5, 0.0), (-0.5, 0.0), 0.002);
+        let mut worst: f64 = 0.0;
+        for _ in 0..5000 {
+            delayed.step().expect("finite");
+            relativistic.step().expect("finite");
+            for g in residuals(&delayed)
+                .into_iter()
+                .chain(residuals(&relativistic))
+            {
+                worst = worst.max(g.abs());
+            }
+        }
+        // tau reaches 10; measured 8.5e-15, about five ulps of tau.
+        assert!(worst <= 1e-14, "largest residual {worst:e}");
+        assert!(delayed.split_steps > 0 && relativistic.split_steps > 0);
     }
 }
