@@ -335,3 +335,44 @@ fn figures_writes_every_file_with_real_content() {
     );
     std::fs::remove_dir_all(&dir).unwrap();
 }
+
+#[test]
+fn a_superluminal_run_succeeds_with_one_note_line() {
+    let o = springs(&[
+        "simulate", "--model", "delayed", "--a", "0.05", "--dt", "0.005", "--tau", "60", "--every",
+        "1000",
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let err = stderr(&o);
+    assert_eq!(err.lines().count(), 1, "{err}");
+    // physics.md: the a = 0.05 release passes light speed near tau = 48.5.
+    assert!(
+        err.contains("mass 1 reached light speed at tau = 48.5"),
+        "{err}"
+    );
+    let (_, rows) = parse_csv(&stdout(&o));
+    assert_eq!(rows.len(), 13);
+}
+
+#[test]
+fn every_beyond_the_run_gives_the_initial_row_only() {
+    let o = springs(&[
+        "simulate",
+        "--model",
+        "relativistic",
+        "--rest-frame-stiffness",
+        "--a",
+        "2",
+        "--dt",
+        "0.01",
+        "--tau",
+        "1",
+        "--every",
+        "1000",
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let (_, rows) = parse_csv(&stdout(&o));
+    assert_eq!(rows.len(), 1);
+    // Rest-frame stiffness: the energy is (x^2 + p^2)/2 = a^2/2 at release.
+    assert_eq!(rows[0], [0.0, 2.0, 0.0, 0.0, 2.0]);
+}

@@ -161,6 +161,16 @@ fn comparison_notes(thesis: &Run, accurate: &Run, a: f64) -> Vec<String> {
             3.0 * PI / (4.0 * a)
         ),
     ];
+    if let (Some(t), None) = (thesis.light_speed_at(), accurate.light_speed_at()) {
+        notes.push(format!(
+            "Only the thesis scheme passes light speed here (tau = {t:.1}): its retarded time is \
+             rounded to the grid within 10 dt = {:.3}, comparable to the delay 2|x| itself, and \
+             the error feeds the growth. The accurate run stays below {:.3} c; the erratum on \
+             the panel labels rests on the accurate runs.",
+            10.0 * DT,
+            accurate.max_speed
+        ));
+    }
     notes.extend(envelope_note(accurate, a));
     notes
 }
