@@ -91,8 +91,8 @@ try {
         ['classical', 'accurate', 1.0, 0.001, 1_000_000],
         ['relativistic', 'accurate', 1.0, 0.001, 1_000_000],
         ['relativistic', 'rk4', 1.0, 0.001, 1_000_000],
-        ['delayed', 'accurate', 0.01, 0.005, 35_000],
-        ['delayed', 'thesis', 0.01, 0.005, 35_000],
+        ['delayed', 'accurate', 0.001, 0.005, 35_000],
+        ['delayed', 'thesis', 0.001, 0.005, 35_000],
         ['combined', 'accurate', 0.5, 0.001, 30_000],
         ['combined', 'thesis', 0.5, 0.001, 30_000],
       ];
