@@ -117,7 +117,10 @@ pub struct Params {
     pub stiffness: Stiffness,
     /// Release position of mass 1 (for one-mass models, the distance from the wall's rest point).
     pub a: f64,
-    /// Initial velocity of mass 1 (fraction of c, |v1| < 1).
+    /// Initial velocity of mass 1 (fraction of c, |v1| < 1). Before tau = 0 the accurate
+    /// two-mass method takes each mass in uniform motion at its initial velocity (so, released
+    /// from rest, held at its release point); the thesis schemes never look before tau = 0,
+    /// which amounts to holding the mass at its release point.
     pub v1: f64,
     /// Release position of mass 2; `None` is the symmetric release x2 = -a (two-mass models only).
     pub x2: Option<f64>,

@@ -82,7 +82,7 @@ pub struct Simulation {
     prev: Watch,
     last_zero: Option<f64>,
     behind: [Option<f64>; 2],
-    lookback_tolerance: f64,
+    thesis_rounding: bool,
 }
 
 impl Simulation {
@@ -91,7 +91,6 @@ impl Simulation {
         params.validate()?;
         let engine = build_engine(params)?;
         let prev = engine.watch();
-        // The thesis schemes round the retarded time to the grid within 10 dt.
         let thesis = params.resolved_method()? == Method::Thesis;
         Ok(Simulation {
             params: params.clone(),
@@ -102,7 +101,7 @@ impl Simulation {
             prev,
             last_zero: None,
             behind: [None, None],
-            lookback_tolerance: if thesis { 12.0 } else { 1e-3 } * params.dt,
+            thesis_rounding: thesis,
             engine,
         })
     }
@@ -213,8 +212,8 @@ impl Simulation {
             self.last_zero = Some(tau - dt + dt * hermite_zero(d0, d1, slopes.0, slopes.1, dt));
         }
         let Some(zero) = self.last_zero else { return };
-        for (i, r) in [now.r1, now.r2].into_iter().enumerate() {
-            if r < zero - self.lookback_tolerance && self.behind[i] != Some(zero) {
+        for (i, (r, v_source)) in [(now.r1, now.v2), (now.r2, now.v1)].into_iter().enumerate() {
+            if r < zero - self.lookback_tolerance(v_source) && self.behind[i] != Some(zero) {
                 self.behind[i] = Some(zero);
                 self.record(Event::LookbackJump {
                     tau,
@@ -223,6 +222,19 @@ impl Simulation {
                     last_zero: zero,
                 });
             }
+        }
+    }
+
+    /// How far behind the last zero a retarded time may be found without the motion being
+    /// at fault: the accurate solve is exact, the thesis's BisectWhile accepts any index with
+    /// |F| < 10 dt, and F changes by dt (1 - sigma v_source) per index, so its rounding reaches
+    /// 10 dt / (1 - |v_source|).
+    fn lookback_tolerance(&self, v_source: f64) -> f64 {
+        let dt = self.params.dt;
+        if self.thesis_rounding {
+            dt * (1.0 + 10.0 / (1.0 - v_source.abs().min(0.99)))
+        } else {
+            1e-3 * dt
         }
     }
 

@@ -166,6 +166,12 @@ fn thesis_scheme_passes_light_speed_early_for_a_005_and_a_001() {
     let fast = run(&two_mass(Model::Delayed, 0.05, 0.005, Method::Thesis), 45.0);
     let when = first_light_speed(&fast).expect("passes light speed");
     assert!((when - 39.655).abs() < 0.01, "{when}");
+    // Its grid rounding is not reported as a far lookback; only what follows light speed is.
+    let early_jump = fast.events().iter().any(|e| match e {
+        Event::LookbackJump { tau, .. } => *tau < when,
+        _ => false,
+    });
+    assert!(!early_jump, "{:?}", fast.events());
     let slow = run(
         &two_mass(Model::Delayed, 0.01, 0.005, Method::Thesis),
         115.0,
