@@ -177,16 +177,37 @@ fn energy(runs: &[Run], tau: f64) -> Figure {
         .map(|run| {
             let (t, e) = history(upto(run, tau, Column::Tau), upto(run, tau, Column::Energy));
             let e0 = e.first().copied().filter(|v| *v != 0.0).unwrap_or(1.0);
-            (t, e.iter().map(|v| v / e0).collect())
+            (t, e.iter().map(|v| (v - e0) / e0.abs()).collect())
         })
+        .collect();
+    // Conserved energies change by 1e-6 or so: show the change in units of a power of ten,
+    // so that the tick labels carry digits rather than rows of zeros.
+    let biggest = ratios
+        .iter()
+        .flat_map(|(_, r)| r.iter())
+        .fold(0.0_f64, |m, v| m.max(v.abs()));
+    let exponent = if biggest > 0.0 && biggest.is_finite() {
+        biggest.log10().floor().min(0.0)
+    } else {
+        0.0
+    };
+    let unit = 10f64.powf(exponent);
+    let scaled: Vec<Vec<f64>> = ratios
+        .iter()
+        .map(|(_, r)| r.iter().map(|v| v / unit).collect())
         .collect();
     let curves: Vec<Curve> = runs
         .iter()
-        .zip(&ratios)
+        .zip(ratios.iter().zip(&scaled))
         .enumerate()
-        .map(|(i, (run, (t, r)))| Curve::xy(&run.spec.label, t, r).styled(run_style(i, run)))
+        .map(|(i, (run, ((t, _), r)))| Curve::xy(&run.spec.label, t, r).styled(run_style(i, run)))
         .collect();
-    let mut fig = line_figure("Energy relative to release", "time τ", "E / E₀", &curves);
+    let y_label = if exponent < 0.0 {
+        format!("(E − E₀) / E₀  × 10^{exponent}")
+    } else {
+        "(E − E₀) / E₀".to_string()
+    };
+    let mut fig = line_figure("Relative energy change", "time τ", &y_label, &curves);
     let ends: Vec<(usize, (f64, f64))> = fig
         .series
         .iter()

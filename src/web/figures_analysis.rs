@@ -30,7 +30,15 @@ fn crossings(run: &Run, tau: f64) -> Vec<f64> {
 }
 
 fn marker_series(label: String, points: Vec<(f64, f64)>, i: usize) -> Series {
-    Series::new(label, points, SeriesStyle::markers(i, Marker::Square))
+    let style = SeriesStyle::markers(i, Marker::Square);
+    Series::new(
+        label,
+        points,
+        SeriesStyle {
+            marker_size: 5.0,
+            ..style
+        },
+    )
 }
 
 /// Period against amplitude: exact T1(a) with both limits, the main run's measured period, and
@@ -59,7 +67,14 @@ pub fn period_amplitude(runs: &[Run], tau: f64) -> Figure {
     for (i, run) in runs.iter().enumerate().skip(1) {
         if let Some(p) = measured(run) {
             fig.series
-                .push(marker_series(run.spec.label.clone(), vec![p], 3 + i));
+                .push(marker_series(run.spec.label.clone(), vec![p], i));
+        }
+    }
+    if runs.len() > 1 {
+        // The main run's marker in the main run's colour, named like the others.
+        if let Some(this) = fig.series.iter_mut().find(|s| s.label == "this run") {
+            this.label = runs[0].spec.label.clone();
+            this.style = SeriesStyle::markers(0, Marker::Square);
         }
     }
     if fig.y_range.is_none() {

@@ -26,6 +26,8 @@ pub struct PlotView {
     ranges: LiveRanges,
     /// When it was last drawn (ms, the frame clock).
     drawn_ms: f64,
+    /// The y label last drawn: a new one (a new unit) starts the y range afresh.
+    y_label: String,
 }
 
 fn canvas(document: &web_sys::Document, class: &str) -> Result<HtmlCanvasElement, JsValue> {
@@ -78,6 +80,7 @@ impl PlotView {
             frame: None,
             ranges: LiveRanges::new(),
             drawn_ms: f64::NEG_INFINITY,
+            y_label: String::new(),
         })
     }
 
@@ -99,6 +102,10 @@ impl PlotView {
     /// Settles the figure's ranges; true when the axes must be redrawn. A fixed range is kept
     /// (and redrawn when it changes); an automatic one grows in nice steps and never shrinks.
     fn fit_ranges(&mut self, fig: &mut Figure) -> bool {
+        if fig.y_label != self.y_label {
+            self.ranges.y.reset();
+            self.y_label.clone_from(&fig.y_label);
+        }
         if fig.x_range.is_none() {
             let (x, _) = data_bounds(fig, None);
             grow(&mut self.ranges.x, x);
