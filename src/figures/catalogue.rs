@@ -18,7 +18,7 @@ pub struct FigureSpec {
     pub thesis_parameters: &'static str,
     /// What is drawn, and with which method.
     pub what: &'static str,
-    /// What the accurate method adds beside the thesis's scheme (empty: nothing it would add).
+    /// What the accurate method adds beside the thesis's scheme, or why it is not drawn.
     pub accurate: &'static str,
     /// Erratum applied to this figure, if any.
     pub erratum: Option<&'static str>,
@@ -109,7 +109,8 @@ pub const CATALOGUE: &[FigureSpec] = &[
         what: "the thesis's prediction: the delayed model's growing amplitude put into the \
                two-mass period law T2(A) = T1(sqrt(2) A)/sqrt(2); and this project's first-order \
                adiabatic prediction",
-        accurate: "",
+        accurate: "not applicable: the predictions are computed, not integrated (the envelope \
+                   recipe uses the thesis-Verlet run, as the thesis did)",
         erratum: None,
     },
     FigureSpec {
@@ -147,7 +148,8 @@ pub const CATALOGUE: &[FigureSpec] = &[
         title: "Trajectories before and after the rest-frame stiffness",
         thesis_parameters: "combined model a = 0.5, dt = 0.001, 30 000 steps",
         what: "x1 with kappa = 1 and with the rest-frame stiffness (momentum Verlet)",
-        accurate: "",
+        accurate: "not drawn: at this scale the accurate trajectories lie on the momentum-Verlet \
+                   ones (figure 3.2 lists the difference); their periods are in figure 3.4",
         erratum: None,
     },
 ];
