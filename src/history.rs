@@ -4,9 +4,11 @@
 use crate::error::SpringsError;
 use std::cell::Cell;
 
-/// Most grid points one history may hold (2^24, 256 MiB for both masses at 8 bytes each of x
-/// and v); a lookback that needs more is a runaway and is reported as an error.
-pub const MAX_HISTORY_POINTS: usize = 1 << 24;
+/// Most grid points one history may hold (2^22: 64 MiB per mass for x and v, small enough for
+/// a browser tab); a lookback that needs more is reported as an error. At dt = 0.001 that is a
+/// lookback of 4194 time units, which the combined model reaches only after amplitudes of
+/// ~2000 (some 10^7 steps).
+pub const MAX_HISTORY_POINTS: usize = 1 << 22;
 
 /// The value and the first two derivatives of a history at one time.
 #[derive(Debug, Clone, Copy, Default, PartialEq)]

@@ -36,7 +36,7 @@ impl Root {
         let cubic = dr.abs().powi(3) * (1.0 + p.a.abs()) / (closing * closing);
         let x = p.x + dr * (p.v + 0.5 * dr * p.a);
         let same_side = (x_test - x) * sigma > 0.0;
-        let fine = closing > 1e-6 && cubic <= tol && same_side && r <= t;
+        let fine = closing > 1e-15 && cubic <= tol && same_side && r <= t;
         if !fine || src.last_superluminal() >= r - src.spacing() {
             return None;
         }
@@ -134,7 +134,7 @@ fn one_newton_step(src: &History, t: f64, x_test: f64, guess: f64, tol: f64) -> 
     let step = -g / slope;
     let next = guess + step;
     let small = 0.5 * p.a.abs() * step * step <= tol * -slope;
-    let fine = slope < -1e-6 && small && step.abs() <= 1e-4 * (1.0 + guess.abs()) && next <= t;
+    let fine = slope < -1e-15 && small && step.abs() <= 1e-4 * (1.0 + guess.abs()) && next <= t;
     if !fine || src.last_superluminal() >= next - src.spacing() {
         return None;
     }
@@ -170,7 +170,7 @@ fn newton_root(src: &History, t: f64, x_test: f64, guess: f64) -> Root {
         let slope = -1.0 + sigma * p.v;
         let mut next = s - g / slope;
         let step = next - s;
-        let newton_ok = slope < -1e-6 && ((next > lo && next < hi) || step.abs() <= tol);
+        let newton_ok = slope < -1e-15 && ((next > lo && next < hi) || step.abs() <= tol);
         if newton_ok {
             // Quadratic convergence: the error after this step is about |g''/2g'| step^2.
             let small = 0.5 * p.a.abs() * step * step <= tol * -slope;

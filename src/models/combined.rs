@@ -1,6 +1,6 @@
 //! Model 3, relativistic momentum and the delayed force together (thesis chapter 3).
 
-use super::{gamma_of_momentum, momentum_of_velocity, TwoMass};
+use super::{gamma_of_momentum, momentum_of_velocity, velocity_of_momentum, TwoMass};
 use crate::params::Stiffness;
 
 /// Two unit masses, relativistic momentum, retarded spring force.
@@ -21,7 +21,7 @@ pub struct Combined {
 impl TwoMass for Combined {
     #[inline]
     fn velocity(&self, p: f64) -> f64 {
-        p / gamma_of_momentum(p)
+        velocity_of_momentum(p)
     }
     #[inline]
     fn displacement(&self, p: f64, dt: f64) -> f64 {

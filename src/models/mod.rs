@@ -17,6 +17,16 @@ pub fn gamma_of_momentum(p: f64) -> f64 {
     (1.0 + p * p).sqrt()
 }
 
+/// Largest speed below 1 in f64: p / gamma rounds to 1 for |p| > 1e8, which must not read as
+/// light speed.
+pub const MAX_SUBLIGHT_SPEED: f64 = 1.0 - f64::EPSILON / 2.0;
+
+/// v = p / sqrt(1 + p^2), kept below 1 in floating point.
+#[inline]
+pub fn velocity_of_momentum(p: f64) -> f64 {
+    (p / gamma_of_momentum(p)).clamp(-MAX_SUBLIGHT_SPEED, MAX_SUBLIGHT_SPEED)
+}
+
 /// p = v / sqrt(1 - v^2), the relativistic momentum of a unit mass at speed v (|v| < 1).
 #[inline]
 pub fn momentum_of_velocity(v: f64) -> f64 {

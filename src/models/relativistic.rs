@@ -1,6 +1,6 @@
 //! Model 1, relativistic momentum: one mass on a wall spring (thesis chapter 1).
 
-use super::{gamma_of_momentum, momentum_of_velocity, OneMass};
+use super::{gamma_of_momentum, momentum_of_velocity, velocity_of_momentum, OneMass};
 use crate::params::Stiffness;
 
 /// One unit mass on a wall spring with relativistic momentum.
@@ -23,7 +23,7 @@ pub struct Relativistic {
 impl OneMass for Relativistic {
     #[inline]
     fn velocity(&self, p: f64) -> f64 {
-        p / gamma_of_momentum(p)
+        velocity_of_momentum(p)
     }
     #[inline]
     fn force(&self, x: f64, p: f64) -> f64 {

@@ -1,6 +1,5 @@
 //! One mass's positions on the fixed grid, as the thesis schemes store them, in a ring buffer.
 
-use crate::error::SpringsError;
 use crate::history::MAX_HISTORY_POINTS;
 
 /// Positions x_k at tau = k dt for k in `first..=last`, plus the release position x_0 always.
@@ -75,15 +74,13 @@ impl GridHistory {
         self.x[self.last() as usize & self.mask]
     }
 
-    /// Appends x at index last + 1.
-    pub fn push(&mut self, x: f64) -> Result<(), SpringsError> {
+    /// Appends x at index last + 1; past [`MAX_HISTORY_POINTS`] the error is the number of
+    /// points that would be needed.
+    pub fn push(&mut self, x: f64) -> Result<(), usize> {
         if self.len as usize == self.x.len() {
             let old = self.x.len();
             if old >= MAX_HISTORY_POINTS {
-                return Err(SpringsError::HistoryOverflow {
-                    tau: f64::NAN,
-                    points: old + 1,
-                });
+                return Err(old + 1);
             }
             let mut grown = vec![0.0; 2 * old];
             for k in self.first..=self.last() {

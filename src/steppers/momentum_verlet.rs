@@ -80,7 +80,10 @@ impl<M: TwoMass> Engine for MomentumVerlet<M> {
             });
         }
         for (i, [x, p]) in next.into_iter().enumerate() {
-            self.x[i].push(x)?;
+            let tau = (c + 1) as f64 * h;
+            self.x[i]
+                .push(x)
+                .map_err(|points| SpringsError::HistoryOverflow { tau, points })?;
             self.p[i] = [self.p[i][1], p];
         }
         self.n += 1;

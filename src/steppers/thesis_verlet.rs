@@ -74,7 +74,10 @@ impl Engine for ThesisVerlet {
             });
         }
         for (i, x) in next.into_iter().enumerate() {
-            self.x[i].push(x)?;
+            let tau = (c + 1) as f64 * h;
+            self.x[i]
+                .push(x)
+                .map_err(|points| SpringsError::HistoryOverflow { tau, points })?;
         }
         self.n += 1;
         let (m0, m1) = (self.x[0].max_abs(), self.x[1].max_abs());
