@@ -144,6 +144,18 @@ fn light_speed_flag_for_a_005_near_48_5_and_none_for_a_001() {
         _ => false,
     });
     assert!(!jumps_before, "a lookback jump before light speed");
+    // Past light speed the lookbacks do jump behind the last meeting (first at tau = 48.875).
+    let jump_after = fast.events().iter().find_map(|e| match e {
+        Event::LookbackJump {
+            tau,
+            retarded_time,
+            last_zero,
+            ..
+        } => Some((*tau, *retarded_time, *last_zero)),
+        _ => None,
+    });
+    let (tau, r, zero) = jump_after.expect("a lookback jump after light speed");
+    assert!(tau > when && tau < 50.0 && r < zero, "{tau} {r} {zero}");
     let slow = run(
         &two_mass(Model::Delayed, 0.01, 0.005, Method::Accurate),
         175.0,

@@ -1,5 +1,11 @@
 //! How to advance: the integration schemes, and the engines that pair a model with a scheme.
 //! A stepper only steps; it keeps its scratch buffers so a step allocates nothing.
+//!
+//! | model                      | accurate                 | thesis               | leapfrog, rk4, adaptive |
+//! |----------------------------|--------------------------|----------------------|-------------------------|
+//! | classical, relativistic    | [`leapfrog`]             | [`dopri`] (adaptive) | [`leapfrog`], [`rk4`], [`dopri`] |
+//! | delayed                    | [`rk4_retarded`]         | [`thesis_verlet`]    | rk4 = accurate; others refused |
+//! | combined                   | [`rk4_retarded`]         | [`momentum_verlet`]  | rk4 = accurate; others refused |
 
 pub mod bisect_while;
 pub mod dopri;
