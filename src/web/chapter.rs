@@ -107,8 +107,12 @@ const FIG_2_2: Preset = Preset {
     steps: 35_000,
     method: Method::Thesis,
     note: "Figure 2.2, with the thesis's Verlet scheme: dt = 0.005, 35 000 steps. Erratum: the \
-           thesis's captions swap (b) and (c); here (b) is a = 0.01, which grows about fourfold, \
-           and (c) is a = 0.05, which passes light speed near tau = 48.5 and turns erratic.",
+           thesis's captions swap (b) and (c); here (b) is a = 0.01 and (c) is a = 0.05. With the \
+           accurate method (b) grows about fourfold and stays below light speed, and (c) passes \
+           it near tau = 48.5. The thesis's scheme, shown here, runs away sooner ((b) near \
+           tau = 113, (c) near tau = 40): its bisection accepts any grid index with |F| < 10 dt, \
+           so for a = 0.01 its retarded time lags about 3.5 times the true delay, and the \
+           amplitude grows that much faster. Switch Method to accurate to compare.",
 };
 
 const FIG_3_2: Preset = Preset {

@@ -8,7 +8,7 @@ use crate::analysis::exact::{
     classical_period, coupled_period, relativistic_period, rest_frame_lab_period,
     two_mass_relativistic_period, two_mass_rest_frame_lab_period,
 };
-use crate::params::{Model, Params, Stiffness};
+use crate::params::{Method, Model, Params, Stiffness};
 use crate::simulation::Event;
 use crate::trace::Column;
 
@@ -165,6 +165,25 @@ fn max_speed(run: &Run, tau: f64) -> f64 {
     }
 }
 
+/// Why a retarded time fell behind the last zero crossing: past light speed that is the
+/// physics (several roots); below it, with the thesis's scheme, it is the scheme's rounding of
+/// the retarded time to any grid index with |F| < 10 dt.
+fn lookback_warning(t: f64, zero: f64, who: &str, after_light: bool, run: &Run) -> String {
+    let head = format!(
+        "⚠ At τ = {t:.2} the retarded time fell behind the last zero crossing (τ = {zero:.2}){who}"
+    );
+    if after_light {
+        format!("{head}: past light speed the delayed model has several retarded times and is unphysical.")
+    } else if run.spec.params.method == Method::Thesis {
+        format!(
+            "{head}, with no mass at light speed: this is the thesis scheme's coarse retarded \
+             time (any grid index with |F| < 10 dt), not the physics; the accurate method does not do it."
+        )
+    } else {
+        format!("{head}, with no mass at light speed: a numerical artefact; try a smaller dt.")
+    }
+}
+
 /// One sentence per notable event up to `tau`, the earliest of each kind per run.
 fn warnings(runs: &[Run], tau: f64) -> String {
     let mut out = Vec::new();
@@ -185,13 +204,18 @@ fn warnings(runs: &[Run], tau: f64) -> String {
             ));
         }
         let jump = run.sim.events().iter().find_map(|e| match e {
-            Event::LookbackJump { tau: t, .. } if *t <= tau => Some(*t),
+            Event::LookbackJump {
+                tau: t, last_zero, ..
+            } if *t <= tau => Some((*t, *last_zero)),
             _ => None,
         });
-        if let Some(t) = jump {
-            out.push(format!(
-                "⚠ From τ = {t:.2} the retarded time jumps far back{who}: past light speed the \
-                 delayed model has several retarded times and is unphysical."
+        if let Some((t, zero)) = jump {
+            out.push(lookback_warning(
+                t,
+                zero,
+                &who,
+                light.is_some_and(|(lt, _)| lt <= t),
+                run,
             ));
         }
         if let Some(why) = &run.halted {
