@@ -16,8 +16,6 @@ pub mod settings;
 #[cfg(target_arch = "wasm32")]
 mod bench;
 #[cfg(target_arch = "wasm32")]
-mod demo;
-#[cfg(target_arch = "wasm32")]
 mod panic;
 #[cfg(target_arch = "wasm32")]
 mod plots;
@@ -30,8 +28,6 @@ mod widget;
 
 #[cfg(target_arch = "wasm32")]
 pub use bench::core_steps_per_second;
-#[cfg(target_arch = "wasm32")]
-pub use demo::draw_spring_demo;
 #[cfg(target_arch = "wasm32")]
 pub use widget::Widget;
 
