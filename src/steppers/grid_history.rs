@@ -1,5 +1,7 @@
 //! One mass's positions on the fixed grid, as the thesis schemes store them, in a ring buffer.
 
+use super::bisect_while::grid_oldest_needed;
+use crate::error::SpringsError;
 use crate::history::MAX_HISTORY_POINTS;
 
 /// Positions x_k at tau = k dt for k in `first..=last`, plus the release position x_0 always.
@@ -104,4 +106,24 @@ impl GridHistory {
             self.first = k;
         }
     }
+}
+
+/// Appends both masses' positions at grid index `c` (tau = c dt), then forgets what no later
+/// thesis search can read: the one bookkeeping step both thesis schemes share.
+pub fn push_pair(
+    x: &mut [GridHistory; 2],
+    next: [f64; 2],
+    c: u64,
+    dt: f64,
+) -> Result<(), SpringsError> {
+    let tau = c as f64 * dt;
+    for (history, xi) in x.iter_mut().zip(next) {
+        history
+            .push(xi)
+            .map_err(|points| SpringsError::HistoryOverflow { tau, points })?;
+    }
+    let (m0, m1) = (x[0].max_abs(), x[1].max_abs());
+    x[1].forget_before(grid_oldest_needed(c, dt, m0, m1));
+    x[0].forget_before(grid_oldest_needed(c, dt, m1, m0));
+    Ok(())
 }

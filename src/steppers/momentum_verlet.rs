@@ -1,8 +1,8 @@
 //! The thesis's chapter 3 scheme (appendix A.3): two-step "momentum Verlet" with x and p on the
 //! same grid and the retarded time rounded to a grid index by BisectWhile.
 
-use super::bisect_while::{grid_oldest_needed, grid_retarded_index, NeighbourCheck};
-use super::grid_history::GridHistory;
+use super::bisect_while::{grid_retarded_index, NeighbourCheck};
+use super::grid_history::{push_pair, GridHistory};
 use super::{Engine, Watch};
 use crate::error::SpringsError;
 use crate::models::TwoMass;
@@ -79,17 +79,11 @@ impl<M: TwoMass> Engine for MomentumVerlet<M> {
                 tau: (c + 1) as f64 * h,
             });
         }
-        for (i, [x, p]) in next.into_iter().enumerate() {
-            let tau = (c + 1) as f64 * h;
-            self.x[i]
-                .push(x)
-                .map_err(|points| SpringsError::HistoryOverflow { tau, points })?;
+        push_pair(&mut self.x, [next[0][0], next[1][0]], c + 1, h)?;
+        for (i, [_, p]) in next.into_iter().enumerate() {
             self.p[i] = [self.p[i][1], p];
         }
         self.n += 1;
-        let (m0, m1) = (self.x[0].max_abs(), self.x[1].max_abs());
-        self.x[1].forget_before(grid_oldest_needed(c + 1, h, m0, m1));
-        self.x[0].forget_before(grid_oldest_needed(c + 1, h, m1, m0));
         Ok(())
     }
 

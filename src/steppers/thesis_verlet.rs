@@ -1,8 +1,8 @@
 //! The thesis's chapter 2 scheme (appendix A.2): position Verlet on a fixed grid with the
 //! retarded time rounded to a grid index by BisectWhile.
 
-use super::bisect_while::{grid_oldest_needed, grid_retarded_index, NeighbourCheck};
-use super::grid_history::GridHistory;
+use super::bisect_while::{grid_retarded_index, NeighbourCheck};
+use super::grid_history::{push_pair, GridHistory};
 use super::{Engine, Watch};
 use crate::error::SpringsError;
 use crate::models::{Delayed, TwoMass};
@@ -73,16 +73,8 @@ impl Engine for ThesisVerlet {
                 tau: (c + 1) as f64 * h,
             });
         }
-        for (i, x) in next.into_iter().enumerate() {
-            let tau = (c + 1) as f64 * h;
-            self.x[i]
-                .push(x)
-                .map_err(|points| SpringsError::HistoryOverflow { tau, points })?;
-        }
+        push_pair(&mut self.x, next, c + 1, h)?;
         self.n += 1;
-        let (m0, m1) = (self.x[0].max_abs(), self.x[1].max_abs());
-        self.x[1].forget_before(grid_oldest_needed(c + 1, h, m0, m1));
-        self.x[0].forget_before(grid_oldest_needed(c + 1, h, m1, m0));
         Ok(())
     }
 
