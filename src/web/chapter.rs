@@ -146,6 +146,15 @@ impl FromStr for Chapter {
 }
 
 impl Chapter {
+    /// Every chapter, in reading order.
+    pub const ALL: [Chapter; 5] = [
+        Chapter::Intro,
+        Chapter::Relativistic,
+        Chapter::Delayed,
+        Chapter::Combined,
+        Chapter::Closing,
+    ];
+
     /// The name used in the `chapter` query parameter.
     pub fn as_str(self) -> &'static str {
         match self {
@@ -265,13 +274,7 @@ mod tests {
 
     #[test]
     fn default_params_are_valid_and_match_the_model() {
-        for chapter in [
-            Chapter::Intro,
-            Chapter::Relativistic,
-            Chapter::Delayed,
-            Chapter::Combined,
-            Chapter::Closing,
-        ] {
+        for chapter in Chapter::ALL {
             let params = chapter.default_params();
             assert!(params.validate().is_ok(), "{chapter:?}");
             assert_eq!(params.model, chapter.model());

@@ -304,13 +304,7 @@ mod tests {
 
     #[test]
     fn every_plot_of_every_chapter_builds_at_release_and_later() {
-        for chapter in [
-            Chapter::Intro,
-            Chapter::Relativistic,
-            Chapter::Delayed,
-            Chapter::Combined,
-            Chapter::Closing,
-        ] {
+        for chapter in Chapter::ALL {
             let mut runner = Runner::new(Settings::new(chapter).runs(), 0).expect("runs");
             for steps in [0, 2000] {
                 runner.advance_live(steps);
