@@ -152,6 +152,11 @@ fn current_amplitude(run: &Run, end: usize) -> f64 {
 fn max_speed(run: &Run, tau: f64) -> f64 {
     let end = run.row_at(tau) + 1;
     let t = &run.trace;
+    // At the live end the simulation already keeps the maximum over every step (the trace may
+    // be thinned); only a scrubbed or replayed view needs the scan.
+    if end >= t.len() {
+        return run.sim.max_speed();
+    }
     let fold = |c: Column| {
         t.column(c)[..end]
             .iter()
