@@ -1,5 +1,5 @@
 # Relativistic Springs: build, serve and test. `make help` lists the targets.
-.PHONY: help setup setup-build dist serve test test-native test-wasm test-e2e bench bench-accuracy bench-web figures clean
+.PHONY: help setup setup-build dist serve test test-native test-unit test-wasm test-e2e bench bench-accuracy bench-web figures clean
 
 PORT ?= 8000
 # The wasm-bindgen-test suites: every tests/web*.rs file.
@@ -7,7 +7,7 @@ WASM_TESTS := $(foreach t,$(basename $(notdir $(wildcard tests/web*.rs))),--test
 
 help:
 	@echo "make serve   build the site and serve it at http://127.0.0.1:$(PORT)/"
-	@echo "make test    every test: native, wasm in headless Chromium, end-to-end"
+	@echo "make test    every test: native, JavaScript units in Node, wasm in headless Chromium, end-to-end"
 	@echo "make dist    the deployable static site in dist/"
 	@echo "make bench   the native benchmark (steps per second)"
 	@echo "make bench-accuracy  error against CPU time of the two-mass methods, RK4's convergence, memory"
@@ -31,6 +31,10 @@ test: setup
 
 test-native:
 	cargo test
+
+# The page's JavaScript modules on their own, in Node (no browser, no build).
+test-unit:
+	node --test tests/unit/
 
 test-wasm: setup
 	wasm-pack test --headless --chrome -- $(WASM_TESTS)

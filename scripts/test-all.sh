@@ -12,6 +12,7 @@ part() {
 }
 
 part native cargo test
+part unit make --no-print-directory test-unit
 part wasm make --no-print-directory test-wasm
 part e2e make --no-print-directory test-e2e
 

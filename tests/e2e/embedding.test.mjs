@@ -26,7 +26,7 @@ test('embed mode shows only the widget and fits a narrow iframe', async () => {
   const canvases = await canvasReport(page);
   assert.ok(canvases.length >= 3 && canvases.every((c) => c.drawn), JSON.stringify(canvases));
   assert.match(page.url(), /embed=1/, 'the URL keeps embed=1 as the state changes');
-  await page.screenshot({ path: `${SCREENSHOTS}/notes-embed-narrow.png`, fullPage: true });
+  await page.screenshot({ path: `${SCREENSHOTS}/embedding-narrow.png`, fullPage: true });
   assert.deepEqual(problems, []);
   await context.close();
 });
@@ -80,7 +80,7 @@ test('the demo course-notes page embeds two chapters: both run and size their if
     assert.ok(Math.abs(box.css - box.reported) <= 2, `${id} took its reported height ${JSON.stringify(box)}`);
     assert.ok(Math.abs(box.reported - content) <= 2, `${id} fits its content (${box.reported} vs ${content})`);
   }
-  await page.screenshot({ path: `${SCREENSHOTS}/notes-embed-demo.png`, fullPage: true });
+  await page.screenshot({ path: `${SCREENSHOTS}/embedding-demo.png`, fullPage: true });
   assert.deepEqual(problems, []);
   await context.close();
 });

@@ -1,6 +1,7 @@
-// The permalink state module (www/state.js) on its own, in Node: reading a query string, writing
-// one, and listing what was ignored with why. The widget is a stand-in that validates like the
-// real one (which the browser tests use): it throws an Error with a message on a bad value.
+// The permalink state module (www/state.js) on its own, in Node with no browser (`make
+// test-unit`): reading a query string, writing one, and listing what was ignored with why.
+// The widget is a stand-in that validates like the real one (which the browser tests use): it
+// throws an Error with a message on a bad value.
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import { parseQuery, toQuery, linkTo, restoreValues, describeIgnored, widgetState } from '../../www/state.js';

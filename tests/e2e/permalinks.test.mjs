@@ -83,7 +83,7 @@ test('unknown and invalid parameters are ignored with a visible note saying whic
   assert.match(await page.textContent(`${W('2')} [data-error-for="dt"]`), /dt/, 'the message also shows beside the control');
   // The ignored values left the defaults in force, and the run goes on.
   assert.notEqual(await value(page, '2', 'dt'), '0');
-  await page.screenshot({ path: `${SCREENSHOTS}/notes-ignored.png` });
+  await page.screenshot({ path: `${SCREENSHOTS}/permalinks-ignored.png` });
   await page.click(`${note} .url-note-close`);
   assert.equal(await page.$(note), null, 'the note can be dismissed');
   assert.deepEqual(problems, []);

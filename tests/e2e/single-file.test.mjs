@@ -47,7 +47,7 @@ test('opened from file:// it starts the wasm, draws every canvas, and logs no er
   assert.equal(ran, false, 'eval refused');
   const violations = problems.filter((p) => p.includes('Content Security Policy'));
   assert.equal(violations.length, 1, problems.join('\n'));
-  await page.screenshot({ path: `${SCREENSHOTS}/notes-single-file.png`, fullPage: true });
+  await page.screenshot({ path: `${SCREENSHOTS}/single-file.png`, fullPage: true });
   assert.deepEqual(problems.filter((p) => !violations.includes(p)), [], 'no other console error or warning');
   await context.close();
 });
