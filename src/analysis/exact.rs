@@ -39,7 +39,8 @@ pub const COUPLED_FREQUENCY: f64 = SQRT_2 / (2.0 * PI);
 ///
 /// Computed by the elliptic closed form
 /// T1 = 4 [ sqrt(4 + a^2) E(m) - 2 K(m) / sqrt(4 + a^2) ],  m = a^2 / (4 + a^2),
-/// with K and E from the arithmetic–geometric mean (full precision for every a >= 0).
+/// with K and E from Bulirsch's complete integrals of the complementary modulus (full
+/// precision for every a >= 0).
 /// Limits: 2 pi (1 + 3 a^2 / 16) for small a, 4 a + 4 / a for large a.
 /// Returns NaN unless a is finite and >= 0.
 pub fn relativistic_period(a: f64) -> f64 {
@@ -117,7 +118,7 @@ pub fn two_mass_rest_frame_lab_period(a: f64) -> f64 {
 
 /// Complete elliptic integral of the first kind K(m), parameter m = k^2 (m <= 1).
 ///
-/// K(m) = pi / (2 AGM(1, sqrt(1 - m))). K(1) = +inf; NaN for m > 1 or non-finite m.
+/// K(1) = +inf; NaN for m > 1 or non-finite m.
 pub fn ellip_k(m: f64) -> f64 {
     if !(m.is_finite() && m <= 1.0) {
         return f64::NAN;
@@ -127,8 +128,7 @@ pub fn ellip_k(m: f64) -> f64 {
 
 /// Complete elliptic integral of the second kind E(m), parameter m = k^2 (m <= 1).
 ///
-/// From the same AGM sequence as K: E = K (1 - sum_n 2^(n-1) c_n^2). E(1) = 1;
-/// NaN for m > 1 or non-finite m.
+/// E(1) = 1; NaN for m > 1 or non-finite m.
 pub fn ellip_e(m: f64) -> f64 {
     if !(m.is_finite() && m <= 1.0) {
         return f64::NAN;
@@ -136,9 +136,13 @@ pub fn ellip_e(m: f64) -> f64 {
     elliptic_ke_complementary(1.0 - m).1
 }
 
-/// (K, E) from the complementary parameter m1 = 1 - m >= 0 by the AGM.
+/// (K, E) from the complementary parameter m1 = 1 - m >= 0, by Bulirsch's complete
+/// integrals of the complementary modulus kc = sqrt(m1) (the `ellip` crate): K = cel1(kc),
+/// E = cel2(kc, 1, kc^2).
 ///
-/// Taking m1 directly keeps full relative precision as m -> 1, where 1 - m would cancel.
+/// Taking m1 directly keeps full relative precision as m -> 1 (large amplitudes), where
+/// 1 - m would cancel; that is why the complementary forms are used rather than
+/// `ellip::ellipk(m)` and `ellip::ellipe(m)`.
 fn elliptic_ke_complementary(m1: f64) -> (f64, f64) {
     if !(m1.is_finite() && m1 >= 0.0) {
         return (f64::NAN, f64::NAN);
@@ -146,24 +150,11 @@ fn elliptic_ke_complementary(m1: f64) -> (f64, f64) {
     if m1 == 0.0 {
         return (f64::INFINITY, 1.0);
     }
-    let mut a = 1.0;
-    let mut b = m1.sqrt();
-    // c_0^2 = m = 1 - m1; the series weight of c_n^2 is 2^(n-1).
-    let mut sum = 0.5 * (1.0 - m1);
-    let mut weight = 0.5;
-    for _ in 0..64 {
-        let c = 0.5 * (a - b);
-        let next_a = 0.5 * (a + b);
-        b = (a * b).sqrt();
-        a = next_a;
-        weight *= 2.0;
-        sum += weight * c * c;
-        if c.abs() <= f64::EPSILON * a {
-            break;
-        }
-    }
-    let k = PI / (2.0 * a);
-    (k, k * (1.0 - sum))
+    let kc = m1.sqrt();
+    // Both only fail for kc = 0, NaN or infinite arguments, all excluded above.
+    let k = ellip::cel1(kc).unwrap_or(f64::NAN);
+    let e = ellip::cel2(kc, 1.0, m1).unwrap_or(f64::NAN);
+    (k, e)
 }
 
 fn is_amplitude(a: f64) -> bool {
@@ -213,8 +204,11 @@ mod tests {
 
     #[test]
     fn quadrature_converges_geometrically() {
-        // Error against the elliptic form at a = 1.7: 8 -> 16 -> 32 nodes.
-        let want = relativistic_period(1.7);
+        // Error at a = 1.7 against T1(1.7) = 9.136573517036322842126 (the elliptic form
+        // evaluated independently with mpmath at 40 digits): 8 -> 16 -> 32 nodes. Both double
+        // precision forms are within a few ulps of it.
+        let want = 9.136_573_517_036_322_842;
+        assert!(rel(relativistic_period(1.7), want) < 1e-15);
         let err = |n| rel(relativistic_period_quadrature(1.7, n), want);
         assert!(err(8) < 1e-6 && err(8) > 1e-12, "err(8) = {}", err(8));
         assert!(err(16) < 1e-11, "err(16) = {}", err(16));

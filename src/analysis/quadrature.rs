@@ -2,6 +2,13 @@
 //!
 //! The rules here integrate smooth (analytic) integrands such as the period integral of
 //! the relativistic oscillator, where the error falls geometrically with the node count.
+//!
+//! Why not the `gauss-quad` crate: its Gauss–Legendre rule (Bogaert's method) brings tables
+//! and code that add about 44 KB to the gzipped wasm (measured with a release build through
+//! wasm-opt, 6.4 KB -> 50.3 KB for one rule), which the page's 256 000-byte budget cannot take,
+//! and it depends on nalgebra. The rules used here have at most a few dozen nodes (the period
+//! integral, the adiabatic law's inner integral), where Newton's method on P_n is as accurate
+//! (a few ulps, tested below) and costs nothing to carry.
 
 use std::f64::consts::PI;
 

@@ -168,6 +168,16 @@ fn comparison_notes(thesis: &Run, accurate: &Run, a: f64) -> Vec<String> {
     notes
 }
 
+/// A vertical line where each run reaches light speed; only the first is labelled (labels a
+/// few tau apart would overlap), the index says which is which.
+fn mark_light_speed(fig: &mut Figure, runs: &[&Run]) {
+    let crossings = runs.iter().filter_map(|r| r.light_speed_at());
+    for (i, t) in crossings.enumerate() {
+        let label = if i == 0 { "v = c" } else { "" };
+        fig.vlines.push((t, label.to_string()));
+    }
+}
+
 /// Figure 2.2 (a), (b) or (c): the entry's release `panel`, the delayed model released
 /// symmetrically.
 pub fn trajectories(e: &'static Experiment, panel: usize) -> Built {
@@ -192,19 +202,7 @@ pub fn trajectories(e: &'static Experiment, panel: usize) -> Built {
     )
     .with_x_range(0.0, tau_end);
     fig.series = trajectory_series(&thesis, &accurate, a, tau_end);
-    // Light speed in each run; only the first line is labelled (labels a few tau apart
-    // would overlap), the index says which is which.
-    let crossings = [thesis.light_speed_at(), accurate.light_speed_at()];
-    for (i, t) in crossings.into_iter().flatten().enumerate() {
-        fig.vlines.push((
-            t,
-            if i == 0 {
-                "v = c".into()
-            } else {
-                String::new()
-            },
-        ));
-    }
+    mark_light_speed(&mut fig, &[&thesis, &accurate]);
     let mut notes = comparison_notes(&thesis, &accurate, a);
     if let Some(cap) = sub_light_scale(&thesis, &accurate) {
         // Past light speed the motion runs away by orders of magnitude: keep the sub-light
