@@ -42,13 +42,14 @@ impl Chapter {
         }
     }
 
-    /// The chapter's title as the page's navigation shows it.
+    /// The chapter's title as the page's navigation shows it (a no-break space keeps a
+    /// chapter's number with its name).
     pub fn title(self) -> &'static str {
         match self {
             Chapter::Intro => "Introduction",
-            Chapter::Relativistic => "1 Relativistic momentum",
-            Chapter::Delayed => "2 Delayed force",
-            Chapter::Combined => "3 Both together",
+            Chapter::Relativistic => "1\u{a0}Relativistic momentum",
+            Chapter::Delayed => "2\u{a0}Delayed force",
+            Chapter::Combined => "3\u{a0}Both together",
             Chapter::Closing => "Closing",
         }
     }

@@ -197,11 +197,6 @@ impl Widget {
         self.settings.preset_note()
     }
 
-    /// The names of the parameter controls this chapter shows, space separated.
-    pub fn fields(&self) -> String {
-        self.settings.chapter.fields().join(" ")
-    }
-
     /// This chapter's presets as an array of [id, label] pairs.
     pub fn presets(&self) -> js_sys::Array {
         let out = js_sys::Array::new();
