@@ -207,7 +207,7 @@ mod tests {
         // Error at a = 1.7 against T1(1.7) = 9.136573517036322842126 (the elliptic form
         // evaluated independently with mpmath at 40 digits): 8 -> 16 -> 32 nodes. Both double
         // precision forms are within a few ulps of it.
-        let want = 9.136_573_517_036_322_842;
+        let want = 9.136_573_517_036_323;
         assert!(rel(relativistic_period(1.7), want) < 1e-15);
         let err = |n| rel(relativistic_period_quadrature(1.7, n), want);
         assert!(err(8) < 1e-6 && err(8) > 1e-12, "err(8) = {}", err(8));
