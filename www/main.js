@@ -6,6 +6,7 @@ import { chapterIds, parseQuery, restoreValues, toQuery, widgetState } from "./s
 import { startEmbed } from "./embed.js";
 import { attachShare, menuChoices, showIgnored } from "./share.js";
 import { applyValue, buildControls, refreshControls, syncPlayButton, wireControls } from "./controls.js";
+import { startTheme, themeInEffect, themeMenu } from "./theme.js";
 
 const widgets = new Map();          // chapter -> { widget, root }; each keeps its state while hidden
 let active = null;                  // chapter shown now
@@ -13,6 +14,7 @@ let resumeOnVisible = false;
 let embedded = false;               // ?embed=1: one widget, no navigation (see embed.js)
 let linkIgnored = [];               // what the opening link asked for that the page ignored
 let page = null;                    // the page description (Rust's page_description())
+let theme = null;                   // the page's theme (www/theme.js): what was asked, if anything
 const reducedMotion = window.matchMedia("(prefers-reduced-motion: reduce)").matches;
 
 function reportFailure(error) {
@@ -40,12 +42,13 @@ function ensureWidget(chapter, values) {
     widgets.set(chapter, null);
     return null;
   }
+  widget.set_theme(themeInEffect(theme.asked()));
   const entry = { widget, root };
   widgets.set(chapter, entry);
   const ignored = [...linkIgnored.splice(0), ...restoreValues(widget, values, described, page, menuChoices(root))];
   for (const item of ignored) if (item.control) applyValue(root, widget, item.name, item.value); // shows why beside it
   wireControls(root, widget, () => updateUrl("replace"));
-  attachShare(root, widget, described, () => widgetState(chapter, widget, embedded), embedded);
+  attachShare(root, widget, described, () => widgetState(chapter, widget, embedded, theme.asked()), embedded);
   showIgnored(root, ignored);
   if (!reducedMotion) widget.set_playing(true);
   syncPlayButton(root, widget);
@@ -55,7 +58,8 @@ function ensureWidget(chapter, values) {
 function updateUrl(mode) {
   if (!active) return;
   const entry = widgets.get(active);
-  const query = toQuery(entry ? widgetState(active, entry.widget, embedded) : { chapter: active, embed: embedded, values: {} });
+  const asked = theme.asked();
+  const query = toQuery(entry ? widgetState(active, entry.widget, embedded, asked) : { chapter: active, embed: embedded, theme: asked, values: {} });
   if (query === window.location.search) return;
   if (mode === "push") history.pushState(null, "", query);
   else history.replaceState(null, "", query);
@@ -150,6 +154,10 @@ async function main() {
   const state = parseQuery(window.location.search, page);
   embedded = state.embed;
   linkIgnored = state.ignored;
+  theme = startTheme(state.theme, (name) => {
+    for (const entry of widgets.values()) entry?.widget.set_theme(name);
+  });
+  if (!embedded) document.querySelector("nav").after(themeMenu(page.themes, theme, () => updateUrl("replace")));
   if (embedded) startEmbed(state.chapter);
   showChapter(state.chapter, state.values, "replace");
   document.querySelector("nav").addEventListener("click", (event) => {

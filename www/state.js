@@ -2,6 +2,7 @@
 // which parts of a link were ignored and why.
 //
 // state = { chapter: one of the page description's chapter ids, embed: boolean,
+//           theme: one of the description's themes or null (follow the reader's preference),
 //           values: { name: "string value", ... } }
 // The widget (Rust) owns the meaning of every value: it parses and validates each one
 // (widget.set_param throws an Error with a readable message) and says which of its settings
@@ -22,7 +23,7 @@ export function chapterIds(page) {
 
 /**
  * Reads a state from a query string such as "?chapter=2&a=0.05&embed=1", against the page
- * description `page`. Returns { chapter, embed, values, ignored, unknownChapter }: `values`
+ * description `page`. Returns { chapter, embed, theme, values, ignored, unknownChapter }: `values`
  * holds every other parameter as given (the widget validates them, see restoreValues);
  * `ignored` lists what was refused here (an unknown chapter, a bad embed flag, a repeated or
  * overlong parameter).
@@ -36,6 +37,7 @@ export function parseQuery(search, page) {
   const seen = new Set();
   let chapter = first.id;
   let embed = false;
+  let theme = null;
   let unknownChapter = null;
   for (const [name, value] of query) {
     if (seen.has(name)) {
@@ -52,21 +54,28 @@ export function parseQuery(search, page) {
     } else if (name === "embed") {
       if (value === "1" || value === "0") embed = value === "1";
       else ignored.push(ignoredItem(name, value, "must be 1 (embedded widget) or 0"));
+    } else if (name === "theme") {
+      if (page.themes.includes(value)) theme = value;
+      else ignored.push(ignoredItem(name, value, `must be one of ${page.themes.join(", ")}; following the system's light or dark setting`));
     } else if (value.length > page.maxValueChars) {
       ignored.push(ignoredItem(name, value, `longer than ${page.maxValueChars} characters`));
     } else {
       values[name] = value;
     }
   }
-  return { chapter, embed, values, ignored, unknownChapter };
+  return { chapter, embed, theme, values, ignored, unknownChapter };
 }
 
-/** Writes a state as a relative query string ("?chapter=...&...", plus "&embed=1" if embedded). */
+/**
+ * Writes a state as a relative query string ("?chapter=...&...", plus "&embed=1" if embedded and
+ * "&theme=..." if a theme was asked for).
+ */
 export function toQuery(state) {
   const query = new URLSearchParams();
   query.set("chapter", state.chapter);
   for (const [name, value] of Object.entries(state.values)) query.set(name, value);
   if (state.embed) query.set("embed", "1");
+  if (state.theme) query.set("theme", state.theme);
   return "?" + query.toString();
 }
 
@@ -78,11 +87,11 @@ export function linkTo(state, href = window.location.href) {
   return url.href;
 }
 
-/** The state of one chapter's widget, read back from the widget itself. */
-export function widgetState(chapter, widget, embed = false) {
+/** The state of one chapter's widget, read back from the widget itself (and the page's theme). */
+export function widgetState(chapter, widget, embed = false, theme = null) {
   const values = {};
   for (const [name, value] of widget.state_pairs()) values[name] = value;
-  return { chapter, embed, values };
+  return { chapter, embed, theme, values };
 }
 
 /**

@@ -1,8 +1,10 @@
 //! The page's description: every name the page shows or sends, defined in Rust and read by the
 //! JavaScript once at start (`page_description()`, a JSON text): the chapters (id, title, the
 //! settings each takes, its parameter controls and plots), every setting with its control and
-//! limits, the readouts, and the limit on a link's values. The page builds its navigation,
-//! controls and readouts from it; `www/` and `index.html` hold no second list.
+//! limits, the readouts, the display themes, and the limit on a link's values. The page builds
+//! its navigation, controls and readouts from it; `www/` and `index.html` hold no second list.
+
+use crate::charts::THEMES;
 
 use super::chapter::Chapter;
 use super::figures::caption;
@@ -132,6 +134,7 @@ pub fn page_description() -> String {
         ("chapters", array(Chapter::ALL.into_iter().map(chapter))),
         ("settings", array(SETTINGS.iter().map(setting))),
         ("readouts", array(readouts)),
+        ("themes", array(THEMES.iter().map(|t| text(t)))),
         ("maxValueChars", MAX_VALUE_CHARS.to_string()),
     ])
 }
@@ -184,6 +187,7 @@ mod tests {
             chapter_settings(Chapter::Closing),
             ["preset", "a", "dt", "steps", "speed"]
         );
+        assert!(d.contains("\"themes\":[\"light\",\"dark\",\"projector\"]"));
         assert_eq!(file_part(Chapter::Delayed), "ch2");
         assert_eq!(file_part(Chapter::Closing), "closing");
     }

@@ -8,8 +8,8 @@ use wasm_bindgen::{JsCast, JsValue};
 use web_sys::{Element, HtmlCanvasElement};
 
 use crate::charts::{
-    data_bounds, draw_axes, draw_series, labels_json, reduce_to_columns, ChartError, Figure, Frame,
-    GrowingRange, LiveRanges, Theme,
+    css, data_bounds, draw_axes, draw_series, labels_json, reduce_to_columns, ChartError, Figure,
+    Frame, GrowingRange, LiveRanges, Theme,
 };
 
 use super::chapter::PlotKind;
@@ -124,7 +124,7 @@ impl PlotView {
     }
 
     /// A canvas too small for axes and a plot (a very narrow window) says so instead.
-    fn too_small(&mut self) -> Result<(), JsValue> {
+    fn too_small(&mut self, theme: &Theme) -> Result<(), JsValue> {
         self.frame = None;
         for surface in [&self.axes, &self.series] {
             let (w, h) = surface.device_size();
@@ -132,7 +132,7 @@ impl PlotView {
             surface.ctx.clear_rect(0.0, 0.0, f64::from(w), f64::from(h));
         }
         self.axes.use_css_pixels()?;
-        self.axes.ctx.set_fill_style_str("#4a4a4a");
+        self.axes.ctx.set_fill_style_str(&css(theme.text));
         self.axes.ctx.set_font("13px sans-serif");
         self.axes
             .ctx
@@ -153,10 +153,21 @@ impl PlotView {
         }
     }
 
-    /// Redraws the plot for the runs as `view` shows them, at frame time `now_ms`.
-    pub fn draw(&mut self, runs: &[Run], view: &View, now_ms: f64) -> Result<(), JsValue> {
+    /// Forgets the axes drawn (a new theme): the next draw redraws them.
+    pub fn restyle(&mut self) {
+        self.frame = None;
+    }
+
+    /// Redraws the plot for the runs as `view` shows them, at frame time `now_ms`, in `theme`.
+    pub fn draw(
+        &mut self,
+        runs: &[Run],
+        view: &View,
+        now_ms: f64,
+        theme: &Theme,
+    ) -> Result<(), JsValue> {
         self.drawn_ms = now_ms;
-        let theme = Theme::light().with_scale(self.axes.dpr);
+        let theme = theme.clone().with_scale(self.axes.dpr);
         let mut fig = build(self.kind, runs, view);
         let grew = self.fit_ranges(&mut fig);
         let frame = match (&self.frame, grew) {
@@ -166,7 +177,7 @@ impl PlotView {
                     .ok_or_else(|| JsValue::from_str("the plot canvas has no 2d context"))?;
                 let frame = match draw_axes(&fig, &backend.into_drawing_area(), &theme) {
                     Ok(frame) => frame,
-                    Err(ChartError::TooSmall { .. }) => return self.too_small(),
+                    Err(ChartError::TooSmall { .. }) => return self.too_small(&theme),
                     Err(e) => return Err(js(e)),
                 };
                 // What the axes say and where, for tools and the end-to-end tests.

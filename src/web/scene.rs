@@ -69,12 +69,15 @@ impl Scene {
         theme: &Theme,
         units: &UnitSystem,
     ) -> Result<(), JsValue> {
-        let width = f64::from(self.surface.canvas.client_width().max(1));
+        // The layout is made for 12 px text; a theme with larger text (the projector) draws
+        // all of it larger, the lanes laid out for a canvas that much narrower.
+        let zoom = scene_zoom(theme);
+        let width = f64::from(self.surface.canvas.client_width().max(1)) / zoom;
         let specs: Vec<_> = runs.iter().map(|r| lane_spec(r, tau)).collect();
         let scene = layout(width, &specs);
-        if (scene.height - self.height).abs() > 0.5 {
-            self.height = scene.height;
-            let height = format!("{}px", scene.height.ceil());
+        if (scene.height * zoom - self.height).abs() > 0.5 {
+            self.height = scene.height * zoom;
+            let height = format!("{}px", self.height.ceil());
             self.surface
                 .canvas
                 .style()
@@ -88,6 +91,7 @@ impl Scene {
         let (w, h) = self.surface.css_size();
         ctx.set_fill_style_str(&paint.background);
         ctx.fill_rect(0.0, 0.0, w, h);
+        ctx.scale(zoom, zoom)?;
         let single_pair = matches!(runs, [run] if run.params().is_two_mass());
         let mut exported = Vec::with_capacity(runs.len());
         for (i, (run, lane)) in runs.iter().zip(&scene.lanes).enumerate() {
@@ -110,9 +114,14 @@ impl Scene {
         }
         self.surface
             .canvas
-            .set_attribute("data-scene", &scene_json(&scene, &exported))?;
+            .set_attribute("data-scene", &scene_json(&scene, &exported, zoom))?;
         Ok(())
     }
+}
+
+/// How much larger than its layout the scene is drawn: 1 for 12 px text, up to 1.5.
+fn scene_zoom(theme: &Theme) -> f64 {
+    (theme.tick_px / 12.0).clamp(1.0, 1.5)
 }
 
 fn now(run: &Run, tau: f64, lane: &LaneLayout) -> Now {

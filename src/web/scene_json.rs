@@ -89,13 +89,15 @@ fn lane_json(lane: &super::scene_layout::LaneLayout, d: &DrawnLane) -> String {
     format!("{{{}}}", inner.join(","))
 }
 
-/// The scene's layout and what each lane drew, as one JSON object.
-pub fn scene_json(scene: &SceneLayout, drawn: &[DrawnLane]) -> String {
+/// The scene's layout and what each lane drew, as one JSON object. Its coordinates are the
+/// layout's: CSS px divided by `zoom` (1 but for a theme with larger text).
+pub fn scene_json(scene: &SceneLayout, drawn: &[DrawnLane], zoom: f64) -> String {
     let lanes = scene.lanes.iter().zip(drawn).map(|(l, d)| lane_json(l, d));
     format!(
-        "{{\"width\":{},\"height\":{},\"wide\":{},\"lanes\":{}}}",
+        "{{\"width\":{},\"height\":{},\"zoom\":{},\"wide\":{},\"lanes\":{}}}",
         num(scene.width),
         num(scene.height),
+        num(zoom),
         scene.wide,
         list(lanes)
     )
@@ -127,10 +129,11 @@ mod tests {
                 log: false,
             },
         };
-        let json = scene_json(&scene, &[drawn]);
+        let json = scene_json(&scene, &[drawn], 1.25);
         let v: serde_json::Value = serde_json::from_str(&json).expect("valid JSON");
         assert_eq!(v["width"], 390.0);
         assert_eq!(v["wide"], false);
+        assert_eq!(v["zoom"], 1.25);
         let lane = &v["lanes"][0];
         assert_eq!(lane["masses"][1][0], 250.5);
         assert_eq!(lane["r"], MASS_R);

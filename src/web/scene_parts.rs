@@ -28,7 +28,7 @@ pub struct Paint {
     pub signal: String,
     /// Line widths are multiplied by this.
     pub line: f64,
-    /// Text size (CSS px, at least 12).
+    /// Text size in the layout's px (12; a theme with larger text zooms the whole scene).
     pub font_px: f64,
     /// Font family.
     pub family: &'static str,
@@ -46,8 +46,7 @@ impl Paint {
             warning: css(theme.warning),
             signal: css(theme.signal),
             line: theme.line_factor.clamp(1.0, 3.0),
-            // The scene's lanes have room for text up to 15 px.
-            font_px: theme.tick_px.clamp(12.0, 15.0),
+            font_px: 12.0,
             family: theme.font_family,
             theme: theme.clone(),
         }

@@ -7,7 +7,7 @@ use wasm_bindgen::prelude::*;
 use wasm_bindgen::JsCast;
 use web_sys::{Element, HtmlCanvasElement, HtmlElement};
 
-use crate::charts::Theme;
+use crate::charts::{Theme, THEMES};
 use crate::error::SpringsError;
 
 use super::chapter::Chapter;
@@ -103,7 +103,7 @@ impl Widget {
             .draw(self.runner.runs(), view.tau, &self.theme, &units)?;
         for (i, plot) in self.plots.iter_mut().enumerate() {
             if all || !plot.is_history() || stalest == Some(i) {
-                plot.draw(self.runner.runs(), &view, now_ms)?;
+                plot.draw(self.runner.runs(), &view, now_ms, &self.theme)?;
             }
         }
         if all || now_ms - self.last_readout_ms >= READOUT_MS {
@@ -229,6 +229,32 @@ impl Widget {
     /// Steps recorded by the main run (the head of the recording).
     pub fn head_steps(&self) -> f64 {
         self.runner.runs().first().map_or(0.0, |r| r.steps() as f64)
+    }
+
+    /// Draws the canvases in the theme called `name` (`light`, `dark` or `projector`, as
+    /// `charts::THEMES` lists them); an unknown name is an error and the theme stays.
+    pub fn set_theme(&mut self, name: &str) -> Result<(), JsValue> {
+        let theme = Theme::named(name).ok_or_else(|| {
+            let allowed = format!("must be one of {}", THEMES.join(", "));
+            js_error(SpringsError::invalid("theme", name, allowed))
+        })?;
+        if theme != self.theme {
+            self.theme = theme;
+            for plot in &mut self.plots {
+                plot.restyle();
+            }
+            self.dirty = true;
+        }
+        Ok(())
+    }
+
+    /// The theme the canvases are drawn in.
+    pub fn theme(&self) -> String {
+        THEMES
+            .into_iter()
+            .find(|&n| Theme::named(n).as_ref() == Some(&self.theme))
+            .unwrap_or("light")
+            .to_string()
     }
 
     /// For benchmarks and tests: advances every open-ended run by `steps` steps at once.

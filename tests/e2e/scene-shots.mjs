@@ -34,6 +34,14 @@ try {
         const scene = await page.$(`[data-widget="${chapter}"] canvas.scene`);
         await page.screenshot({ path: name, fullPage: true });
         await scene.screenshot({ path: name.replace('.png', '-scene.png') });
+        // The widget from its controls down, one screen and a half tall: small enough to look at.
+        const box = await page.$eval(`[data-widget="${chapter}"]`, (w) => {
+          const r = w.getBoundingClientRect();
+          return { x: 0, y: r.top + window.scrollY, width: document.documentElement.clientWidth, height: r.height };
+        });
+        const viewport = SIZES[size].viewport;
+        box.height = Math.min(box.height, Math.round(1.5 * viewport.height));
+        await page.screenshot({ path: name.replace('.png', '-widget.png'), fullPage: true, clip: box });
         console.log(name);
       }
       await context.close();

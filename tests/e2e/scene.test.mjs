@@ -46,7 +46,9 @@ const overlaps = (a, [x, y, w, h]) => a.x0 < x + w && x < a.x1 && a.y0 < y + h &
 /** Problems of one scene layout. */
 function sceneProblems(s, where) {
   const bad = [];
-  if (Math.abs(s.css[1] - s.height) > 1) bad.push(`${where}: canvas ${s.css[1]} px tall, lanes need ${s.height}`);
+  // The layout's px are CSS px divided by the zoom (1 but in the projector theme).
+  if (Math.abs(s.css[1] - s.height * s.zoom) > 1) bad.push(`${where}: canvas ${s.css[1]} px tall, lanes need ${s.height * s.zoom}`);
+  if (Math.abs(s.css[0] - s.width * s.zoom) > 1) bad.push(`${where}: canvas ${s.css[0]} px wide, laid out for ${s.width * s.zoom}`);
   for (const [i, lane] of s.lanes.entries()) {
     const at = `${where} lane ${i}`;
     if (2 * lane.r < 14) bad.push(`${at}: masses ${2 * lane.r} px across`);

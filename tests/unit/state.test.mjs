@@ -17,6 +17,7 @@ const PAGE = {
     chapter('2', '2 Delayed force', ['a', 'dt', 'method', 'preset', 'speed']), chapter('3', '3 Both together'),
     chapter('closing', 'Closing')],
   settings: [{ name: 'preset', input: 'preset-buttons' }, { name: 'a', input: 'number' }],
+  themes: ['light', 'dark', 'projector'],
   maxValueChars: 64,
 };
 const CH2 = PAGE.chapters[2];
@@ -45,9 +46,20 @@ function fakeWidget() {
 test('a query string is read into chapter, embed flag and values', () => {
   const s = parseQuery('?chapter=2&a=0.05&dt=0.005&method=thesis&embed=1', PAGE);
   assert.deepEqual(s, {
-    chapter: '2', embed: true, values: { a: '0.05', dt: '0.005', method: 'thesis' }, ignored: [], unknownChapter: null,
+    chapter: '2', embed: true, theme: null, values: { a: '0.05', dt: '0.005', method: 'thesis' }, ignored: [], unknownChapter: null,
   });
-  assert.deepEqual(parseQuery('', PAGE), { chapter: 'intro', embed: false, values: {}, ignored: [], unknownChapter: null });
+  assert.deepEqual(parseQuery('', PAGE), { chapter: 'intro', embed: false, theme: null, values: {}, ignored: [], unknownChapter: null });
+});
+
+test('a link may ask for a theme; an unknown one is ignored with a reason and round-trips out', () => {
+  assert.equal(parseQuery('?chapter=2&theme=projector', PAGE).theme, 'projector');
+  const s = parseQuery('?theme=sepia&a=1', PAGE);
+  assert.equal(s.theme, null);
+  assert.deepEqual(s.values, { a: '1' }, 'the theme is the page\'s, not a widget setting');
+  assert.deepEqual(s.ignored.map((i) => [i.name, i.value]), [['theme', 'sepia']]);
+  assert.match(s.ignored[0].reason, /must be one of light, dark, projector/);
+  assert.equal(toQuery({ chapter: '1', embed: false, theme: 'dark', values: { a: '2' } }), '?chapter=1&a=2&theme=dark');
+  assert.equal(widgetState('2', fakeWidget(), false, 'dark').theme, 'dark');
 });
 
 test('an unknown chapter, a bad embed flag, a repeated or overlong value are ignored with a reason', () => {
