@@ -84,8 +84,8 @@ fn the_core_takes_every_setting_and_every_offered_choice() {
     assert!(err.to_string().contains(&setting_names()), "{err}");
 }
 
-/// Issue 8, point 1: the page offers no preset of its own making. Each one is an entry of
-/// Every setting the page can offer is one `Settings::set` takes, and its current text
+/// Each setting's limits are the ones `Settings::set` enforces: a value past a maximum is
+/// refused, the smallest step and the slowest speed are taken.
 #[test]
 fn limits_are_the_ones_enforced() {
     let mut s = Settings::new(Chapter::Delayed);

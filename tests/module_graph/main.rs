@@ -11,9 +11,11 @@
 
 mod graph;
 mod lex;
+mod own_loops;
 mod parse;
 
 use graph::{problems, Graph};
+use own_loops::own_loops;
 use std::collections::HashMap;
 use std::path::Path;
 
@@ -37,6 +39,48 @@ fn the_crate_has_no_cycle_no_core_module_above_its_layer_and_no_path_include() {
         "module graph problems:\n{}",
         found.join("\n")
     );
+}
+
+/// Issue 8, point 2: `springs simulate`, `springs figures` and the page step their runs
+/// through `experiment::Run` only (see own_loops.rs).
+#[test]
+fn the_layers_above_the_core_step_runs_only_through_the_run_type() {
+    let src = Path::new(env!("CARGO_MANIFEST_DIR")).join("src");
+    let g = Graph::load(&|p| std::fs::read_to_string(src.join(p)).ok());
+    let files: Vec<(String, String)> = g
+        .files()
+        .into_iter()
+        .filter_map(|f| Some((f.clone(), std::fs::read_to_string(src.join(&f)).ok()?)))
+        .collect();
+    let users = ["cli/simulate.rs", "figures/runs.rs", "web/runner.rs"];
+    for user in users {
+        let (_, source) = files.iter().find(|(f, _)| f == user).expect(user);
+        assert!(source.contains("Run::new("), "{user} records its runs with Run");
+    }
+    let found = own_loops(&files);
+    assert!(found.is_empty(), "{}", found.join("\n"));
+}
+
+#[test]
+fn a_loop_of_its_own_is_found_outside_test_modules_only() {
+    let file = |name: &str, source: &str| (name.to_string(), source.to_string());
+    let files = [
+        file("cli/simulate.rs", "fn f() { let s = Simulation::new(&p); }"),
+        file(
+            "web/runner.rs",
+            "// Simulation::new in a comment\nfn f() {}\n#[cfg(test)]\nmod tests { fn t() { Simulation::new(&p); } }",
+        ),
+        file("web/bench.rs", "fn f() { Simulation::new(&p); }"),
+        file("simulation.rs", "fn f() { Simulation::new(&p); }"),
+        file(
+            "figures/runs.rs",
+            "#[cfg(test)]\nuse x::y;\nfn g() { crate::simulation::Simulation::new(&p); }",
+        ),
+    ];
+    let found = own_loops(&files);
+    assert_eq!(found.len(), 2, "{found:?}");
+    assert!(found[0].starts_with("cli/simulate.rs:"), "{found:?}");
+    assert!(found[1].starts_with("figures/runs.rs:"), "{found:?}");
 }
 
 #[test]
