@@ -8,38 +8,17 @@ use crate::sample::Sample;
 use crate::trace::{Column, Trace};
 use std::io::{self, Write};
 
-/// The columns `simulate` writes: `tau,x1,v1,p1,energy`, and for two-mass models also
-/// `x2,v2,p2,r1,r2` (positions, velocities, momenta of mass 2 and both retarded times).
-pub fn sample_columns(two_mass: bool) -> &'static [Column] {
-    const ONE: &[Column] = &[
-        Column::Tau,
-        Column::X1,
-        Column::V1,
-        Column::P1,
-        Column::Energy,
-    ];
-    const TWO: &[Column] = &[
-        Column::Tau,
-        Column::X1,
-        Column::V1,
-        Column::P1,
-        Column::Energy,
-        Column::X2,
-        Column::V2,
-        Column::P2,
-        Column::R1,
-        Column::R2,
-    ];
-    if two_mass {
-        TWO
-    } else {
-        ONE
-    }
-}
+/// The columns of the one-mass models' CSV.
+const ONE_MASS: &[Column] = &[
+    Column::Tau,
+    Column::X1,
+    Column::V1,
+    Column::P1,
+    Column::Energy,
+];
 
-/// The sample columns of the chain's CSV, before the [`ENERGY_SPLIT`] ones (it has no retarded
-/// times: its forces are local).
-pub const CHAIN_COLUMNS: &[Column] = &[
+/// The columns of the two-mass models' CSV: the retarded times last.
+const TWO_MASS: &[Column] = &[
     Column::Tau,
     Column::X1,
     Column::V1,
@@ -48,7 +27,23 @@ pub const CHAIN_COLUMNS: &[Column] = &[
     Column::X2,
     Column::V2,
     Column::P2,
+    Column::R1,
+    Column::R2,
 ];
+
+/// The columns `simulate` writes: `tau,x1,v1,p1,energy`, and for two-mass models also
+/// `x2,v2,p2,r1,r2` (positions, velocities, momenta of mass 2 and both retarded times).
+pub fn sample_columns(two_mass: bool) -> &'static [Column] {
+    if two_mass {
+        TWO_MASS
+    } else {
+        ONE_MASS
+    }
+}
+
+/// The sample columns of the chain's CSV, before the [`ENERGY_SPLIT`] ones: the two-mass
+/// columns without the retarded times (its forces are local).
+pub const CHAIN_COLUMNS: &[Column] = TWO_MASS.split_at(TWO_MASS.len() - 2).0;
 
 /// The chain's last two columns: the masses' kinetic energy, and the spring's (beads' kinetic
 /// plus segments' elastic); `energy` is their sum.

@@ -235,6 +235,20 @@ mod tests {
         }
     }
 
+    /// The limit is about L/(N+1) only for light beads (L^2 << N+1). Heavy beads leave each end
+    /// mass ringing against its neighbouring bead, omega_max^2 ~ kappa (1 + 1/mu), so the
+    /// limit tends to 2/sqrt(N+1): at L = 20, N = 16 it is 0.4747, not L/(N+1) = 1.18.
+    #[test]
+    fn the_limit_is_about_l_over_n_plus_1_for_light_beads_only() {
+        let light = stability_limit(1.0, 256);
+        assert!((light * 257.0 - 1.0).abs() < 0.01, "{light}");
+        let heavy = stability_limit(20.0, 16);
+        let (kappa, mu): (f64, f64) = (17.0, 400.0 / 17.0);
+        let end_mass = 2.0 / (kappa * (1.0 + 1.0 / mu)).sqrt();
+        assert!((heavy / end_mass - 1.0).abs() < 2e-3, "{heavy} vs {end_mass}");
+        assert!(heavy < 0.5 * 20.0 / 17.0, "{heavy}");
+    }
+
     #[test]
     fn continuum_root_solves_its_equation_and_tends_to_sqrt2() {
         for length in [1e-6, 0.2, 0.5, 1.0, 3.0] {

@@ -77,58 +77,15 @@ pub fn compared(e: &'static Experiment) -> Built {
         r.a
     );
     let mut positions = Figure::new(&title, TAU_LABEL, "x1 (units of c √(m/k))");
-    positions.series.push(Series::new(
-        Experiment::label(r),
-        delayed.xy(Column::Tau, Column::X1),
-        SeriesStyle::solid(0).with_width(1.5),
-    ));
-    positions.series.push(Series::new(
-        Experiment::label(c),
-        chain.xy(Column::Tau, Column::X1),
-        SeriesStyle::solid(2).with_width(1.5),
-    ));
-    let e0 = c_split[0][1] + c_split[0][2];
-    let mut energy = Figure::new(&title, TAU_LABEL, "energy / initial energy")
-        .with_y_range(0.0, 2.5)
-        .with_hline(1.0, "");
-    let lines = [
-        (
-            "model R: total (grows out of view)",
-            total(&r_split, e0),
-            SeriesStyle::solid(0),
-        ),
-        (
-            "chain: total",
-            total(&c_split, e0),
-            SeriesStyle::solid(2).with_width(2.0),
-        ),
-        (
-            "chain: masses",
-            share(&c_split, 1, e0),
-            SeriesStyle::dashed(4),
-        ),
-        (
-            "chain: spring (beads + segments)",
-            share(&c_split, 2, e0),
-            SeriesStyle::dashed(2),
-        ),
-    ];
-    for (label, points, style) in lines {
-        energy.series.push(Series::new(label, points, style));
+    for (release, run, colour) in [(r, &delayed, 0), (c, &chain, 2)] {
+        positions.series.push(Series::new(
+            Experiment::label(release),
+            run.xy(Column::Tau, Column::X1),
+            SeriesStyle::solid(colour).with_width(1.5),
+        ));
     }
-    let mut log_energy = Figure::new(&title, TAU_LABEL, "log10(total energy / initial energy)");
-    let log = |rows: &[[f64; 3]]| -> Vec<(f64, f64)> {
-        total(rows, e0)
-            .into_iter()
-            .map(|(t, e)| (t, e.log10()))
-            .collect()
-    };
-    log_energy
-        .series
-        .push(Series::new("model R", log(&r_split), SeriesStyle::solid(0)));
-    log_energy
-        .series
-        .push(Series::new("chain", log(&c_split), SeriesStyle::solid(2)));
+    // Both models start from the same release, so the same initial energy.
+    let e0 = c_split[0][1] + c_split[0][2];
     let growth = |rows: &[[f64; 3]]| {
         let total = |r: &[f64; 3]| r[1] + r[2];
         total(&rows[rows.len() - 1]) / total(&rows[0])
@@ -151,14 +108,63 @@ pub fn compared(e: &'static Experiment) -> Built {
         },
         Panel {
             suffix: "energy",
-            figure: energy,
+            figure: energy_shares(&title, &r_split, &c_split, e0),
         },
         Panel {
             suffix: "energy-growth",
-            figure: log_energy,
+            figure: energy_growth(&title, &r_split, &c_split, e0),
         },
     ];
     Ok((panels, notes))
+}
+
+/// Figure 4.1's energy panel: both totals and the chain's split over the initial energy `e0`.
+fn energy_shares(title: &str, r_split: &[[f64; 3]], c_split: &[[f64; 3]], e0: f64) -> Figure {
+    let mut energy = Figure::new(title, TAU_LABEL, "energy / initial energy")
+        .with_y_range(0.0, 2.5)
+        .with_hline(1.0, "");
+    let lines = [
+        (
+            "model R: total (grows out of view)",
+            total(r_split, e0),
+            SeriesStyle::solid(0),
+        ),
+        (
+            "chain: total",
+            total(c_split, e0),
+            SeriesStyle::solid(2).with_width(2.0),
+        ),
+        (
+            "chain: masses",
+            share(c_split, 1, e0),
+            SeriesStyle::dashed(4),
+        ),
+        (
+            "chain: spring (beads + segments)",
+            share(c_split, 2, e0),
+            SeriesStyle::dashed(2),
+        ),
+    ];
+    for (label, points, style) in lines {
+        energy.series.push(Series::new(label, points, style));
+    }
+    energy
+}
+
+/// Figure 4.1's growth panel: log10 of both totals over the initial energy `e0`.
+fn energy_growth(title: &str, r_split: &[[f64; 3]], c_split: &[[f64; 3]], e0: f64) -> Figure {
+    let mut log_energy = Figure::new(title, TAU_LABEL, "log10(total energy / initial energy)");
+    let log = |rows: &[[f64; 3]]| -> Vec<(f64, f64)> {
+        total(rows, e0)
+            .into_iter()
+            .map(|(t, e)| (t, e.log10()))
+            .collect()
+    };
+    for (label, rows, colour) in [("model R", r_split, 0), ("chain", c_split, 2)] {
+        let style = SeriesStyle::solid(colour);
+        log_energy.series.push(Series::new(label, log(rows), style));
+    }
+    log_energy
 }
 
 /// The window figure 4.2 fits the growth rate over (the amplitude is still small against L).
@@ -189,48 +195,7 @@ pub fn growth(e: &'static Experiment) -> Built {
     );
     let mut notes = Vec::new();
     for k in 0..e.releases.len() {
-        let (r, p, steps) = release(e, k)?;
-        let (length, tau_end) = (r.length, steps as f64 * p.dt);
-        let run = record(&p, steps, 5)?;
-        let turns = turning_points(
-            run.column(Column::Tau),
-            run.column(Column::X1),
-            run.column(Column::V1),
-        );
-        let logs: Vec<(f64, f64)> = turns
-            .iter()
-            .filter(|(t, x)| *t > 0.0 && x.abs() > 0.0)
-            .map(|&(t, x)| (t, (x.abs() / r.a).ln()))
-            .collect();
-        let window: Vec<(f64, f64)> = logs
-            .iter()
-            .copied()
-            .filter(|(t, _)| (FIT.0..=FIT.1).contains(t))
-            .collect();
-        let (fitted, _) = fit_line(&window);
-        let sigma = constant_delay_root(length).re;
-        // The law's level: the mean of ln(A/a) - sigma tau over the window.
-        let level = window.iter().map(|(t, y)| y - sigma * t).sum::<f64>() / window.len() as f64;
-        let law: Vec<(f64, f64)> = [0.0, tau_end]
-            .iter()
-            .map(|&t| (t, level + sigma * t))
-            .collect();
-        let style = SeriesStyle::markers(2 * k, Marker::Circle);
-        fig.series.push(Series::new(
-            format!("L = {length}: turning points"),
-            logs,
-            style,
-        ));
-        let label = format!("L = {length}: e^(στ), σ = {sigma:.6}");
-        fig.series
-            .push(Series::new(label, law, SeriesStyle::dashed(2 * k)));
-        notes.push(format!(
-            "L = {length}: rate fitted over tau = {}..{}: {fitted:.5}; root of s^2 + 1 + \
-             exp(-sL) = 0: sigma = {sigma:.6} ({:+.2} %).",
-            FIT.0,
-            FIT.1,
-            100.0 * (fitted / sigma - 1.0)
-        ));
+        notes.push(growth_of_release(e, k, &mut fig)?);
     }
     Ok((
         vec![Panel {
@@ -238,6 +203,53 @@ pub fn growth(e: &'static Experiment) -> Built {
             figure: fig,
         }],
         notes,
+    ))
+}
+
+/// Figure 4.2 for the entry's `k`-th release: its turning points and its law into `fig`, and
+/// the note comparing the fitted rate with sigma.
+fn growth_of_release(e: &Experiment, k: usize, fig: &mut Figure) -> Result<String, FigureError> {
+    let (r, p, steps) = release(e, k)?;
+    let (length, tau_end) = (r.length, steps as f64 * p.dt);
+    let run = record(&p, steps, 5)?;
+    let turns = turning_points(
+        run.column(Column::Tau),
+        run.column(Column::X1),
+        run.column(Column::V1),
+    );
+    let logs: Vec<(f64, f64)> = turns
+        .iter()
+        .filter(|(t, x)| *t > 0.0 && x.abs() > 0.0)
+        .map(|&(t, x)| (t, (x.abs() / r.a).ln()))
+        .collect();
+    let window: Vec<(f64, f64)> = logs
+        .iter()
+        .copied()
+        .filter(|(t, _)| (FIT.0..=FIT.1).contains(t))
+        .collect();
+    let (fitted, _) = fit_line(&window);
+    let sigma = constant_delay_root(length).re;
+    // The law's level: the mean of ln(A/a) - sigma tau over the window.
+    let level = window.iter().map(|(t, y)| y - sigma * t).sum::<f64>() / window.len() as f64;
+    let law: Vec<(f64, f64)> = [0.0, tau_end]
+        .iter()
+        .map(|&t| (t, level + sigma * t))
+        .collect();
+    let style = SeriesStyle::markers(2 * k, Marker::Circle);
+    fig.series.push(Series::new(
+        format!("L = {length}: turning points"),
+        logs,
+        style,
+    ));
+    let label = format!("L = {length}: e^(στ), σ = {sigma:.6}");
+    fig.series
+        .push(Series::new(label, law, SeriesStyle::dashed(2 * k)));
+    Ok(format!(
+        "L = {length}: rate fitted over tau = {}..{}: {fitted:.5}; root of s^2 + 1 + \
+         exp(-sL) = 0: sigma = {sigma:.6} ({:+.2} %).",
+        FIT.0,
+        FIT.1,
+        100.0 * (fitted / sigma - 1.0)
     ))
 }
 

@@ -18,7 +18,7 @@ pub struct ChainVerlet {
     v: Vec<f64>,
     a: Vec<f64>,
     /// Set after a step in which some bead moved at light speed or faster (or not finitely).
-    bead_flag: bool,
+    bead_at_light_speed: bool,
 }
 
 impl ChainVerlet {
@@ -39,7 +39,7 @@ impl ChainVerlet {
             x,
             v,
             a,
-            bead_flag: false,
+            bead_at_light_speed: false,
         }
     }
 
@@ -60,7 +60,7 @@ impl ChainVerlet {
 
     /// True when some bead moves at light speed or faster now. Cheap: the step sets it.
     pub fn bead_at_light_speed(&self) -> bool {
-        self.bead_flag
+        self.bead_at_light_speed
     }
 
     /// The fastest bead now (1 ..= N) and its speed |v|: a sweep over the beads.
@@ -119,11 +119,12 @@ impl Engine for ChainVerlet {
     fn step(&mut self) -> Result<(), SpringsError> {
         let h = self.h;
         kick_drift(&mut self.x, &mut self.v, &self.a, h);
-        self.bead_flag = accelerate_kick(&self.chain, &self.x, &mut self.v, &mut self.a, h);
+        self.bead_at_light_speed =
+            accelerate_kick(&self.chain, &self.x, &mut self.v, &mut self.a, h);
         self.steps += 1;
         let n = self.x.len();
         let ends = [self.x[0], self.v[0], self.x[n - 1], self.v[n - 1]];
-        let beads_finite = !self.bead_flag || self.fastest_bead().1.is_finite();
+        let beads_finite = !self.bead_at_light_speed || self.fastest_bead().1.is_finite();
         if !(beads_finite && ends.iter().all(|u| u.is_finite())) {
             return Err(SpringsError::NonFinite {
                 tau: self.steps as f64 * h,
@@ -141,7 +142,7 @@ impl Engine for ChainVerlet {
     }
 
     fn fast_bead(&self) -> Option<(usize, f64)> {
-        self.bead_flag.then(|| self.fastest_bead())
+        self.bead_at_light_speed.then(|| self.fastest_bead())
     }
 
     fn energy_split(&self) -> Option<EnergySplit> {
@@ -149,19 +150,8 @@ impl Engine for ChainVerlet {
     }
 
     fn sample(&self) -> Sample {
-        let w = self.watch();
-        Sample {
-            tau: self.tau(),
-            x1: w.x1,
-            v1: w.v1,
-            p1: w.v1,
-            x2: w.x2,
-            v2: w.v2,
-            p2: w.v2,
-            r1: w.r1,
-            r2: w.r2,
-            energy: self.chain.energy(&self.x, &self.v).total(),
-        }
+        let energy = self.chain.energy(&self.x, &self.v).total();
+        self.watch().newtonian_sample(energy)
     }
 
     /// The chain's forces are local, so there is no retarded time: r1 = r2 = tau.
@@ -183,6 +173,36 @@ impl Engine for ChainVerlet {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// The step's fused sweep computes the same accelerations as the chain's own, bit for bit,
+    /// kicks by half a step with them, and flags a bead at light speed (or not a number) but
+    /// not a mass.
+    #[test]
+    fn the_fused_sweep_agrees_with_the_chains_accelerations() {
+        let chain = Chain {
+            length: 0.7,
+            beads: 11,
+        };
+        let n = chain.points();
+        let x: Vec<f64> = (0..n).map(|j| 0.01 * ((j * j) as f64).sin()).collect();
+        let v: Vec<f64> = (0..n).map(|j| 0.1 * (j as f64).cos()).collect();
+        let mut expected = vec![f64::NAN; n];
+        chain.accelerations(&x, &mut expected);
+        let h = 0.01;
+        let (mut a, mut kicked) = (vec![f64::NAN; n], v.clone());
+        assert!(!accelerate_kick(&chain, &x, &mut kicked, &mut a, h));
+        assert_eq!(a, expected);
+        for j in 0..n {
+            assert_eq!(kicked[j], v[j] + 0.5 * h * expected[j], "point {j}");
+        }
+        let at = |j: usize, speed: f64| {
+            let mut w = v.clone();
+            w[j] = speed;
+            accelerate_kick(&chain, &x, &mut w, &mut vec![0.0; n], h)
+        };
+        assert!(at(4, 1.5) && at(4, -1.5) && at(11, f64::NAN));
+        assert!(!at(0, 1.5) && !at(n - 1, -1.5), "the masses are not beads");
+    }
 
     /// One bead, released with the ends swinging against each other and the bead still: the
     /// exact motion is x1 = a cos(sqrt(kappa) tau) with the bead at rest (kappa = 2).

@@ -28,6 +28,7 @@ pub mod leapfrog;
 pub mod momentum_verlet;
 pub mod one_mass;
 pub mod rk4;
+pub mod rk4_breaks;
 pub mod rk4_retarded;
 pub mod step_size;
 pub mod thesis_verlet;
@@ -63,6 +64,25 @@ pub struct Watch {
     pub r1: f64,
     /// Retarded time of mass 2 (tau for one-mass models).
     pub r2: f64,
+}
+
+impl Watch {
+    /// The whole sample of an engine with Newtonian momentum (p = v) at this state, with
+    /// `energy` as its model defines it.
+    pub fn newtonian_sample(&self, energy: f64) -> Sample {
+        Sample {
+            tau: self.tau,
+            x1: self.x1,
+            v1: self.v1,
+            p1: self.v1,
+            x2: self.x2,
+            v2: self.v2,
+            p2: self.v2,
+            r1: self.r1,
+            r2: self.r2,
+            energy,
+        }
+    }
 }
 
 /// A model paired with a scheme, owning the state: what [`crate::simulation::Simulation`] drives.

@@ -1,10 +1,11 @@
 //! RK4 with Hermite history for the two-mass models with a retarded force: fourth order,
 //! including the steps where the delay vanishes and where the news of the release arrives.
 
+use super::rk4_breaks::{Break, Breaks};
 use super::work::Work;
 use super::{Engine, Watch};
 use crate::error::SpringsError;
-use crate::history::{hermite, hermite_zero, History, PreHistory};
+use crate::history::{History, PreHistory};
 use crate::models::TwoMass;
 use crate::retarded::{retarded_times, retarded_times_near, Root};
 use crate::sample::Sample;
@@ -17,18 +18,18 @@ const KEEP_BEHIND: u64 = 8;
 /// interpolated by cubic Hermite polynomials; every stage solves both retarded times on them.
 ///
 /// The right-hand side is not smooth everywhere, and a step straddling a break would cost
-/// orders: where the masses meet, r = tau and sign(x1 - x2(r)) flips, so the force has a kink;
-/// where r_i passes 0 the source's acceleration jumps (release from uniform motion). Such a step
-/// is first taken as is, the break located on the Hermite dense output of that trial step, and
-/// the step redone in pieces that end at the breaks. A retarded time inside the step being
-/// taken uses the last history segment extrapolated, accurate to O(h^4).
+/// orders: where the masses meet the force has a kink, where the news of the release arrives
+/// the source's path breaks ([`super::rk4_breaks`]). Such a step is first taken as is, the
+/// break located on the Hermite dense output of that trial step, and the step redone in pieces
+/// that end at the breaks. A retarded time inside the step being taken uses the last history
+/// segment extrapolated, accurate to O(h^4).
 ///
-/// With a rest length L (model R, docs/physics.md §Model R) the signal to mass 1 covers |L + x1(tau) - x2(r1)| and the one to mass 2
-/// |L + x1(r2) - x2(tau)| = |(x2(tau) - L) - x1(r2)|: each test position is shifted by its
-/// mass's place, +L for mass 1 and -L for mass 2, and everything downstream (the roots, their
-/// signs sigma, the breaks where the separation L + x1 - x2 vanishes or the news of the
-/// release arrives) sees the shifted positions. For L = 0 the shifts are +0 and -0, which leave
-/// every number as it was, so zero rest length runs the thesis models bit for bit.
+/// With a rest length L (model R, docs/physics.md §Model R) each test position is shifted by
+/// its mass's place, +L for mass 1 and -L for mass 2 ([`Breaks::test_positions`]), and
+/// everything downstream (the roots, their signs sigma, the breaks where the separation
+/// L + x1 - x2 vanishes or the news of the release arrives) sees the shifted positions. For
+/// L = 0 the shifts are +0 and -0, which leave every number as it was, so zero rest length
+/// runs the thesis models bit for bit.
 #[derive(Debug, Clone)]
 pub struct RetardedRk4<M> {
     model: M,
@@ -41,26 +42,13 @@ pub struct RetardedRk4<M> {
     roots: [Root; 2],
     /// dr/dtau of both roots at the start of the previous step (for second-order guesses).
     rate_prev: [f64; 2],
-    released: [bool; 2],
-    release_x: [f64; 2],
-    /// Rest length L of the spring.
-    length: f64,
-    /// What each test position is shifted by in the light-travel distance: [+L, -L].
-    test_shift: [f64; 2],
+    /// The rest length's geometry and the release's news: where the breaks are.
+    breaks: Breaks,
     fast: bool,
     /// Steps that had to be split at a break (diagnostic).
     pub split_steps: u64,
     /// Retarded times solved so far (two per solve of both roots).
     solves: Cell<u64>,
-}
-
-/// Where the right-hand side is not smooth.
-#[derive(Debug, Clone, Copy, PartialEq)]
-enum Break {
-    /// The masses meet: r = tau and the force has a kink.
-    Meeting,
-    /// The news of mass j's release reaches mass i (r_i = 0): the source's acceleration jumps.
-    Release(usize),
 }
 
 /// Time and state where the masses met inside a step, if they did.
@@ -105,10 +93,7 @@ impl<M: TwoMass> RetardedRk4<M> {
             hist,
             roots: [Root::default(); 2],
             rate_prev: [f64::NAN; 2],
-            released: [false; 2],
-            release_x: [x1, x2],
-            length,
-            test_shift: [length, -length],
+            breaks: Breaks::new(length, [x1, x2]),
             fast: v1.abs() >= 1.0 || v2.abs() >= 1.0,
             split_steps: 0,
             solves: Cell::new(0),
@@ -117,27 +102,16 @@ impl<M: TwoMass> RetardedRk4<M> {
         let travel = (length + (x1 - x2)).abs();
         let guess = [-travel, -travel];
         e.roots = e.solve(0.0, &y, guess);
-        e.released = [e.roots[0].r >= 0.0, e.roots[1].r >= 0.0];
+        e.breaks.hear([e.roots[0].r, e.roots[1].r]);
         e
-    }
-
-    /// The test positions as the light-travel distance sees them: x1 + L and x2 - L.
-    #[inline]
-    fn tests(&self, y: &[f64; 4]) -> [f64; 2] {
-        [y[0] + self.test_shift[0], y[2] + self.test_shift[1]]
-    }
-
-    /// The separation L + x1 - x2 whose sign is sigma and whose zero is a meeting.
-    #[inline]
-    fn separation(&self, y: &[f64; 4]) -> f64 {
-        self.length + (y[0] - y[2])
     }
 
     /// Retarded roots of both masses at time t for state y: r1 on mass 2's history, r2 on 1's.
     #[inline]
     fn solve(&self, t: f64, y: &[f64; 4], guess: [f64; 2]) -> [Root; 2] {
         self.solves.set(self.solves.get() + 2);
-        retarded_times([&self.hist[1], &self.hist[0]], t, self.tests(y), guess)
+        let tests = self.breaks.test_positions(y);
+        retarded_times([&self.hist[1], &self.hist[0]], t, tests, guess)
     }
 
     /// Roots at time t for state y from roots `near` at the same time for state `y_near`.
@@ -145,7 +119,11 @@ impl<M: TwoMass> RetardedRk4<M> {
     fn solve_near(&self, t: f64, y: &[f64; 4], near: [Root; 2], y_near: &[f64; 4]) -> [Root; 2] {
         self.solves.set(self.solves.get() + 2);
         let srcs = [&self.hist[1], &self.hist[0]];
-        retarded_times_near(srcs, t, self.tests(y), near, self.tests(y_near))
+        let (tests, tests_near) = (
+            self.breaks.test_positions(y),
+            self.breaks.test_positions(y_near),
+        );
+        retarded_times_near(srcs, t, tests, near, tests_near)
     }
 
     #[inline]
@@ -200,69 +178,10 @@ impl<M: TwoMass> RetardedRk4<M> {
         [0, 1].map(|i| out.roots4[i].r + out.roots4[i].dr_dx() * (out.y[2 * i] - out.x4[i]))
     }
 
-    /// Times strictly inside (t0, t0 + h) where the right-hand side breaks, from the trial step.
-    fn breaks(&self, t0: f64, y0: &[f64; 4], y1: &[f64; 4]) -> ([(f64, Break); 3], usize) {
-        let h = self.h;
-        let mut out = [(0.0, Break::Meeting); 3];
-        let mut n = 0;
-        let (d0, d1) = (self.separation(y0), self.separation(y1));
-        let meet = d0 * d1 < 0.0;
-        if !meet && self.released == [true, true] {
-            return (out, 0);
-        }
-        let m = &self.model;
-        let v0 = self.v;
-        let v1 = [m.velocity(y1[1]), m.velocity(y1[3])];
-        if meet {
-            out[n] = (
-                hermite_zero(d0, d1, v0[0] - v0[1], v1[0] - v1[1], h),
-                Break::Meeting,
-            );
-            n += 1;
-        }
-        for i in 0..2 {
-            if self.released[i] {
-                continue;
-            }
-            // r_i < 0 exactly when phi(t) = t - |x_i(t) + shift_i - x_j(0)| < 0.
-            let (xj0, shift) = (self.release_x[1 - i], self.test_shift[i]);
-            let phi = |theta: f64| {
-                let x = hermite([y0[2 * i], v0[i]], [y1[2 * i], v1[i]], h, theta).x;
-                t0 + theta * h - ((x + shift) - xj0).abs()
-            };
-            if phi(0.0) < 0.0 && phi(1.0) > 0.0 {
-                let (mut lo, mut hi) = (0.0, 1.0);
-                while hi - lo > f64::EPSILON {
-                    let mid = 0.5 * (lo + hi);
-                    if phi(mid) < 0.0 {
-                        lo = mid;
-                    } else {
-                        hi = mid;
-                    }
-                }
-                out[n] = (0.5 * (lo + hi), Break::Release(i));
-                n += 1;
-            }
-        }
-        let found = &mut out[..n];
-        found.sort_by(|a, b| a.0.total_cmp(&b.0));
-        for (t, _) in found.iter_mut() {
-            *t = t0 + *t * h;
-        }
-        (out, n)
-    }
-
-    /// How far the state y at time t is from break `kind`, and the rate it closes at: a Newton
-    /// correction -residual / rate moves the break time onto the integrated trajectory.
-    fn break_residual(&self, kind: Break, t: f64, y: &[f64; 4]) -> (f64, f64) {
-        let v = [self.model.velocity(y[1]), self.model.velocity(y[3])];
-        match kind {
-            Break::Meeting => (self.separation(y), v[0] - v[1]),
-            Break::Release(i) => {
-                let d = (y[2 * i] + self.test_shift[i]) - self.release_x[1 - i];
-                (t - d.abs(), 1.0 - d.signum() * v[i])
-            }
-        }
+    /// Velocities of the state y.
+    #[inline]
+    fn velocities(&self, y: &[f64; 4]) -> [f64; 2] {
+        [self.model.velocity(y[1]), self.model.velocity(y[3])]
     }
 
     /// The step redone in pieces ending at the breaks; each break time is then corrected by
@@ -284,7 +203,7 @@ impl<M: TwoMass> RetardedRk4<M> {
                     kink = Some((t, y));
                 }
                 roots = self.solve(t, &y, Self::end_guess(&out));
-                let (residual, rate) = self.break_residual(*kind, t, &y);
+                let (residual, rate) = self.breaks.residual(*kind, t, &y, self.velocities(&y));
                 let correction = -residual / rate;
                 if correction.is_finite() {
                     largest = largest.max(correction.abs());
@@ -303,7 +222,7 @@ impl<M: TwoMass> RetardedRk4<M> {
     /// solved on: t - r_i - |x_i + shift_i - x_j(r_i)| (a diagnostic; zero up to rounding).
     pub fn residuals(&self) -> [f64; 2] {
         let t = self.steps as f64 * self.h;
-        let tests = self.tests(&self.y);
+        let tests = self.breaks.test_positions(&self.y);
         [0, 1].map(|i| {
             let r = self.roots[i].r;
             t - r - (tests[i] - self.hist[1 - i].eval(r).x).abs()
@@ -318,7 +237,7 @@ impl<M: TwoMass> RetardedRk4<M> {
                 // The light-travel distance is at most L + |x1| + |x2|; twice that and a unit
                 // more covers every root a superluminal history can produce.
                 let spread = self.hist[0].max_abs_x() + self.hist[1].max_abs_x();
-                let reach = 2.0 * spread + 1.0 + 2.0 * self.length;
+                let reach = 2.0 * spread + 1.0 + 2.0 * self.breaks.length();
                 tau - reach
             } else {
                 self.roots[i].r
@@ -338,11 +257,14 @@ impl<M: TwoMass> Engine for RetardedRk4<M> {
         let y0 = self.y;
         let mut out = self.rk4(t0, &y0, h, &self.roots);
         self.rate_prev = out.rate0;
-        let (mut breaks, n) = self.breaks(t0, &y0, &out.y);
+        let velocities = || self.velocities(&out.y);
+        let (mut found, n) = self
+            .breaks
+            .within((t0, h), (&y0, self.v), &out.y, velocities);
         if n > 0 {
             self.split_steps += 1;
             let kink;
-            (out, kink) = self.split_step(t0, &y0, &mut breaks[..n]);
+            (out, kink) = self.split_step(t0, &y0, &mut found[..n]);
             if let Some((t, y)) = kink {
                 let k = self.steps;
                 let m = &self.model;
@@ -369,9 +291,7 @@ impl<M: TwoMass> Engine for RetardedRk4<M> {
         } else {
             self.solve(tau, &out.y, Self::end_guess(&out))
         };
-        for i in 0..2 {
-            self.released[i] |= self.roots[i].r >= 0.0;
-        }
+        self.breaks.hear([self.roots[0].r, self.roots[1].r]);
         self.forget_unreachable(tau);
         Ok(())
     }

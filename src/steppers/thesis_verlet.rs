@@ -103,18 +103,7 @@ impl Engine for ThesisVerlet {
 
     fn sample(&self) -> Sample {
         let w = self.watch();
-        Sample {
-            tau: self.tau(),
-            x1: w.x1,
-            v1: w.v1,
-            p1: w.v1,
-            x2: w.x2,
-            v2: w.v2,
-            p2: w.v2,
-            r1: w.r1,
-            r2: w.r2,
-            energy: Delayed.energy(w.x1, w.v1, w.x2, w.v2),
-        }
+        w.newtonian_sample(Delayed.energy(w.x1, w.v1, w.x2, w.v2))
     }
 
     fn watch(&self) -> Watch {
