@@ -19,7 +19,8 @@ pub struct Event {
     pub kind: EventKind,
 }
 
-/// Why a retarded time fell behind the last zero of the spring's extension.
+/// Why a retarded time fell behind the last meeting of the masses (the last zero of their
+/// separation L + x1 - x2).
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum LookbackCause {
     /// A mass had passed light speed: the retarded time has several values, and the one found
@@ -44,13 +45,14 @@ pub enum EventKind {
     /// from now on the retarded times need not be unique: tau - s = |x_test - x_source(s)| can
     /// have several roots s once the source has moved faster than the news it sends.
     NotUnique,
-    /// The retarded time of the mass jumped behind the last time the extension x1 - x2 passed
-    /// zero (for the symmetric release: the last zero crossing of x1), which sub-light motion
-    /// cannot do.
+    /// The retarded time of the mass jumped behind the last time the separation L + x1 - x2 of
+    /// the masses passed zero, the last time they met (for L = 0 and the symmetric release: the
+    /// last zero crossing of x1), which sub-light motion cannot do
+    /// (docs/physics.md §Retarded time).
     LookbackJump {
         /// The retarded time found.
         retarded_time: f64,
-        /// The last zero of the extension before `tau`.
+        /// The last zero of the separation L + x1 - x2 before `tau`.
         last_zero: f64,
         /// Why it happened.
         cause: LookbackCause,
@@ -163,7 +165,7 @@ impl Event {
             ""
         };
         let head = format!(
-            "At τ = {when} {whose}, behind the last moment the spring was unstretched \
+            "At τ = {when} {whose}, behind the last moment the masses met \
              (τ = {zero}{just})"
         );
         match cause {
