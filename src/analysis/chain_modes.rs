@@ -245,7 +245,10 @@ mod tests {
         let heavy = stability_limit(20.0, 16);
         let (kappa, mu): (f64, f64) = (17.0, 400.0 / 17.0);
         let end_mass = 2.0 / (kappa * (1.0 + 1.0 / mu)).sqrt();
-        assert!((heavy / end_mass - 1.0).abs() < 2e-3, "{heavy} vs {end_mass}");
+        assert!(
+            (heavy / end_mass - 1.0).abs() < 2e-3,
+            "{heavy} vs {end_mass}"
+        );
         assert!(heavy < 0.5 * 20.0 / 17.0, "{heavy}");
     }
 
