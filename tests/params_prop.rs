@@ -108,15 +108,15 @@ fn valid_params() -> impl Strategy<Value = Params> {
         .prop_map(|(model, stiffness, method, a, v1, x2, v2, dt, body)| {
             let two = model.is_two_mass();
             let (length, beads, dt) = match model {
-                // The chain's step is in range below its stability limit.
+                // The chain's step is in range up to the largest step it allows: the
+                // stability limit rounded down to the digits its message prints, so a fraction
+                // of the unrounded limit can be refused.
                 Model::Chain => {
                     let (length, beads, fraction) = body;
-                    let chain = Chain { length, beads };
                     (
                         length,
                         Some(beads),
-                        // (A long spring of few beads may allow more than the largest dt.)
-                        (fraction * chain.stability_limit()).clamp(1e-5, 0.1),
+                        chain_dt(&Chain { length, beads }, fraction),
                     )
                 }
                 Model::Delayed | Model::Combined if method != Method::Thesis => (body.0, None, dt),
@@ -136,6 +136,46 @@ fn valid_params() -> impl Strategy<Value = Params> {
                 tol: None,
             }
         })
+        // Shrinking a failure sends a, x2, v1 and v2 to 0, the release that never moves, which
+        // validation rightly refuses; without this the refusal would hide the real failure.
+        .prop_filter("the release must move", moves)
+}
+
+/// Whether the release moves at all: the spring stretched or a mass given a speed.
+fn moves(p: &Params) -> bool {
+    p.a != p.release_x2() || p.v1 != 0.0 || p.v2 != 0.0
+}
+
+/// The chain's step for a `fraction` in [0.01, 1) of the largest step it allows (a long spring
+/// of few beads may allow more than the largest dt of any run).
+fn chain_dt(chain: &Chain, fraction: f64) -> f64 {
+    (fraction * chain.largest_step()).clamp(1e-5, 0.1)
+}
+
+/// The generator's extremes for the chain are in range: fractions at both ends of their range,
+/// at the shortest and longest rest lengths and the fewest and most beads. (A fraction of the
+/// unrounded stability limit near 1 was refused, about once in 10^4 chain cases.)
+#[test]
+fn the_chain_steps_the_generator_draws_are_allowed() {
+    let top = 1.0 - f64::EPSILON / 2.0;
+    for (length, beads) in [(0.05, 1), (0.05, 1024), (2.0, 1), (2.0, 1024), (0.7, 37)] {
+        let chain = Chain { length, beads };
+        for dt in [chain_dt(&chain, top), chain_dt(&chain, 0.01)] {
+            let p = Params {
+                model: Model::Chain,
+                a: 0.5,
+                dt,
+                length,
+                beads: Some(beads),
+                ..Params::default()
+            };
+            assert!(
+                p.validate().is_ok(),
+                "L = {length}, N = {beads}, dt = {dt}: {:?}",
+                p.validate()
+            );
+        }
+    }
 }
 
 proptest! {
