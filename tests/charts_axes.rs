@@ -4,7 +4,7 @@
 
 mod svg_axes;
 
-use relativistic_springs::charts::{to_svg_with, Figure, Series, SeriesStyle, Theme};
+use relativistic_springs::charts::{to_log_y, to_svg_with, Figure, Series, SeriesStyle, Theme};
 
 /// A line from (x0, y0) to (x1, y1) through 50 points, its ranges fitted by the chart.
 fn line(x: (f64, f64), y: (f64, f64)) -> Figure {
@@ -82,6 +82,60 @@ fn every_range_reads_well_at_every_size() {
 }
 
 /// The chart of a line over x in [0, 10] and y in [−1.5, 0.5] at 640 × 360.
+/// Positive ranges a log axis meets: many decades, a few, less than one, far beyond the
+/// deepest decades shown, huge.
+const LOG_RANGES: &[(f64, f64)] = &[
+    (1e-12, 1.0),
+    (1e-3, 1e-2),
+    (2.1e-3, 4.9e-3),
+    (0.5, 50.0),
+    (1e-16, 1e-5),
+    (1e3, 1e9),
+    (1e-300, 1e300),
+    (7.0, 7.0),
+];
+
+#[test]
+fn log_axes_read_as_decades_at_every_size() {
+    let mut bad = Vec::new();
+    for &(lo, hi) in LOG_RANGES {
+        // A geometric sweep from lo to hi, then the axis on a log scale.
+        let points = (0..50)
+            .map(|i| {
+                let s = f64::from(i) / 49.0;
+                (
+                    s * 10.0,
+                    10f64.powf(lo.log10() + s * (hi.log10() - lo.log10())),
+                )
+            })
+            .collect();
+        let mut fig = Figure::new("A growth", "time τ", "|E − E₀| / E₀")
+            .with_series(Series::new("", points, SeriesStyle::solid(0)))
+            .with_legend(false);
+        to_log_y(&mut fig);
+        for size in [(960, 540), (640, 260), (390, 240), (320, 200)] {
+            let what = format!("log y {lo:e}..{hi:e}");
+            bad.extend(report(&fig, size, &Theme::light(), &what));
+            let svg = to_svg_with(&fig, size.0, size.1, &Theme::light()).expect("drawn");
+            let chart = svg_axes::read(&svg).expect("read");
+            let ticks = svg_axes::axes(&chart).y_ticks;
+            if !ticks
+                .iter()
+                .all(|t| svg_axes::log_label_number(&t.text).is_some())
+            {
+                let texts: Vec<&str> = ticks.iter().map(|t| t.text.as_str()).collect();
+                bad.push(format!("{what} at {size:?}: not powers of ten: {texts:?}"));
+            }
+        }
+    }
+    assert!(
+        bad.is_empty(),
+        "{} problems:\n{}",
+        bad.len(),
+        bad.join("\n")
+    );
+}
+
 fn good_svg() -> String {
     to_svg_with(&line((0.0, 10.0), (-1.5, 0.5)), 640, 360, &Theme::light()).expect("an SVG")
 }

@@ -10,6 +10,10 @@ pub enum Marker {
     Square,
     /// A diagonal cross.
     Cross,
+    /// A filled triangle pointing up (a run clipped at the plot's top edge).
+    Up,
+    /// A filled triangle pointing down (a run clipped at the plot's bottom edge).
+    Down,
 }
 
 /// How one series is drawn. Sizes are CSS px (the `Theme` scales them).
@@ -89,6 +93,10 @@ pub struct Series {
     pub points: Vec<(f64, f64)>,
     /// How it is drawn.
     pub style: SeriesStyle,
+    /// The run it shows (the run's index in its widget or figure), if it belongs to one: a
+    /// legend can then hide the run's series together, and the range fit can tell one run's
+    /// data from another's (see `outliers.rs`).
+    pub run: Option<usize>,
 }
 
 impl Series {
@@ -98,6 +106,15 @@ impl Series {
             label: label.into(),
             points,
             style,
+            run: None,
+        }
+    }
+
+    /// The same series, marked as showing run `run`.
+    pub fn of_run(self, run: usize) -> Series {
+        Series {
+            run: Some(run),
+            ..self
         }
     }
 
@@ -138,6 +155,9 @@ pub struct Figure {
     /// rather than bounds that matter: the axes may then widen them to whole tick steps, as
     /// they do automatic ranges, when a short axis would otherwise get too few ticks.
     pub soft_ranges: (bool, bool),
+    /// The y values (points, reference lines, range) are log10 of the data, and the y axis is
+    /// labelled in decades (10⁻³, 2×10⁻³, ...): set by [`to_log_y`](super::to_log_y).
+    pub y_log: bool,
 }
 
 impl Figure {

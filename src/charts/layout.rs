@@ -8,6 +8,7 @@
 
 use super::error::ChartError;
 use super::figure::Figure;
+use super::log_scale;
 use super::range::AxisRange;
 use super::text::{line_height, text_width, Rect};
 use super::theme::Theme;
@@ -219,14 +220,34 @@ fn widened((lo, hi): AxisRange, ticks: &AxisTicks, auto: bool, min: usize) -> Op
     (auto && ticks.values.len() < min && wide.0.is_finite() && wide.1.is_finite()).then_some(wide)
 }
 
-/// The y range and ticks for a plot `plot_h` px high on a chart `chart_h` px high.
-fn y_axis(
+/// The y range and ticks of a log axis (`y` in decades): automatic ranges in whole decades.
+fn log_y_axis(
     m: &Metrics,
     y: AxisRange,
     plot_h: f64,
     chart_h: u32,
     auto: bool,
 ) -> (AxisRange, AxisTicks) {
+    let y = if auto { log_scale::whole_decades(y) } else { y };
+    let target = (plot_h / (Y_SPACING_PX * m.scale)) as usize + 1;
+    let least = m.tick_h + m.y_space;
+    (
+        y,
+        log_scale::log_ticks(y, plot_h, least, target, min_count(m, chart_h)),
+    )
+}
+
+/// The y range and ticks for a plot `plot_h` px high on a chart `chart_h` px high.
+fn y_axis(
+    m: &Metrics,
+    y: AxisRange,
+    plot_h: f64,
+    (chart_h, log): (u32, bool),
+    auto: bool,
+) -> (AxisRange, AxisTicks) {
+    if log {
+        return log_y_axis(m, y, plot_h, chart_h, auto);
+    }
     let ticks = y_ticks(m, y, plot_h, chart_h);
     if let Some(wide) = widened(y, &ticks, auto, min_count(m, chart_h)) {
         let more = y_ticks(m, wide, plot_h, chart_h);
@@ -319,7 +340,7 @@ fn pass(
     let bottom = m.bottom(x_title.thickness(theme)).ceil() as u32;
     let (_, plot_h) = plot_size(area, 32, top + top_margin + bottom)?;
     let plot_h = f64::from(plot_h);
-    let (y, y_ticks) = y_axis(&m, y, plot_h, area.1, auto.1);
+    let (y, y_ticks) = y_axis(&m, y, plot_h, (area.1, fig.y_log), auto.1);
     let plot_top = f64::from(top + top_margin);
     let y_room = y_title_room(&m, room, (plot_top, plot_top + plot_h));
     let y_title = titles::fit(theme, &fig.y_label, &y_ticks, y_room);

@@ -16,6 +16,11 @@
 //! (`sketch.rs`), painted by one small generic function. [`Frame::labels`] lists every text
 //! drawn with its box.
 //!
+//! Reading and comparing runs: `log_scale.rs` puts a y axis on a log scale labelled in decades,
+//! `outliers.rs` fits the axes to the runs shown and clips a run that would bury the others,
+//! `zoom.rs` maps pointer pixels to data and does the range arithmetic of zoom and pan, and
+//! `crosshair.rs` reads each curve's value at the time under the pointer.
+//!
 //! A file or an export:
 //! ```
 //! use relativistic_springs::charts::{position_velocity, to_svg};
@@ -54,13 +59,16 @@
 mod axes;
 mod builders;
 mod clip;
+mod crosshair;
 mod decimal;
 mod error;
 mod figure;
 mod labels;
 mod layout;
+mod log_scale;
 mod mesh;
 mod offset;
+mod outliers;
 mod range;
 mod reduce;
 mod reference;
@@ -72,16 +80,22 @@ mod text;
 mod theme;
 mod ticks;
 mod titles;
+mod zoom;
 
 pub use builders::{
     amplitude_envelope, delay, energy, half_period, line_figure, period_amplitude, phase_portrait,
     position_velocity, spectrum, speed_fraction, Curve, Points,
 };
+pub use crosshair::{crosshair_values, value_at, CrosshairValue};
 pub use decimal::{scientific, superscript, MINUS};
 pub use error::ChartError;
 pub use figure::{Figure, Marker, Series, SeriesStyle};
 pub use labels::{labels_json, LabelBox, LabelKind};
 pub use layout::SHORT_CHART_PX;
+pub use log_scale::{log_ticks, to_log_y, whole_decades, LOG_DECADES};
+pub use outliers::{
+    bounds_without, exits, mark_clipped, outlier_run, run_extents, CLIPPED_NOTE, OUTLIER_RATIO,
+};
 pub use range::{data_bounds, nice_bounds, nice_step, AxisRange, GrowingRange, LiveRanges};
 pub use reduce::{reduce_to_columns, reduce_xy, ColumnReducer};
 pub use render::{draw, draw_axes, draw_series, to_svg, to_svg_with, Frame};
@@ -91,3 +105,4 @@ pub use ticks::{
     candidate_steps, compact_ticks_for_step, labelable, nice_ticks, tick_count, ticks_for_step,
     AxisTicks, Step, RESOLVABLE,
 };
+pub use zoom::{pan_by, zoom_about, PlotMapping, ZoomLimits};

@@ -20,6 +20,7 @@ use super::sketch::Sketch;
 use super::style::{draw_markers, line_style, Coord};
 use super::text::Rect;
 use super::theme::Theme;
+use super::zoom::PlotMapping;
 
 /// What `draw_axes` laid out: the plot rectangle and the data-to-pixel mapping, so that
 /// `draw_series` can draw over it (on the same or another, same-sized area) without any text.
@@ -50,6 +51,17 @@ impl Frame {
     /// The plot rectangle (left, top, width, height) in device pixels within the area.
     pub fn plot_rect(&self) -> (i32, i32, u32, u32) {
         self.plot
+    }
+
+    /// The plot rectangle and the ranges it shows, for mapping pointer pixels (device px of
+    /// the area) to data and back.
+    pub fn mapping(&self) -> PlotMapping {
+        let (l, t, w, h) = self.plot;
+        PlotMapping {
+            rect: (f64::from(l), f64::from(t), f64::from(w), f64::from(h)),
+            x: self.x_range,
+            y: self.y_range,
+        }
     }
 
     /// The plot's width in device pixels: the `pixel_width` to give `reduce_to_columns`.

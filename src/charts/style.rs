@@ -66,6 +66,15 @@ where
                     + PathElement::new(vec![(-r, -r), (r, r)], style)
                     + PathElement::new(vec![(-r, r), (r, -r)], style)),
             ),
+            // The tip on the point (the plot's edge), the body inside the plot.
+            Marker::Up => area.draw(
+                &(EmptyElement::at(at)
+                    + Polygon::new(vec![(0, 0), (-r, 2 * r), (r, 2 * r)], filled)),
+            ),
+            Marker::Down => area.draw(
+                &(EmptyElement::at(at)
+                    + Polygon::new(vec![(0, 0), (-r, -2 * r), (r, -2 * r)], filled)),
+            ),
         };
         drawn.map_err(backend)?;
     }

@@ -254,6 +254,46 @@ pub fn is_nice(step: f64) -> bool {
         .any(|m| (mantissa - m).abs() < 1e-6)
 }
 
+/// A log axis label as the logarithm of its number: "10⁻³" → −3, "2×10⁻³" → log10(2) − 3
+/// (mantissa 1, 2 or 5), else `None`.
+pub fn log_label_number(label: &str) -> Option<f64> {
+    let (mantissa, power) = match label.split_once("×10") {
+        Some((m, p)) => (m.parse::<u32>().ok()?, p),
+        None => (1, label.strip_prefix("10")?),
+    };
+    let e = superscript_number(power)? as i32;
+    [1, 2, 5]
+        .contains(&mantissa)
+        .then(|| f64::from(mantissa).log10() + f64::from(e))
+}
+
+/// What is wrong with a log axis: its labels read as powers of ten increasing along the axis
+/// and placed where their logarithms say (positions are snapped to whole pixels).
+fn check_log_axis(name: &str, ticks: &[&Text], across: bool, logs: &[f64]) -> Vec<String> {
+    let mut bad = Vec::new();
+    if logs.windows(2).any(|p| p[1] <= p[0]) {
+        bad.push(format!("{name}: log labels not increasing: {logs:?}"));
+        return bad;
+    }
+    let at: Vec<f64> = ticks
+        .iter()
+        .map(|t| if across { t.x } else { t.y })
+        .collect();
+    if let (Some(&l0), Some(&ln), Some(&a0), Some(&an)) =
+        (logs.first(), logs.last(), at.first(), at.last())
+    {
+        let per = (an - a0) / (ln - l0);
+        for (l, a) in logs.iter().zip(&at) {
+            if (a0 + (l - l0) * per - a).abs() > 2.0 {
+                bad.push(format!(
+                    "{name}: log tick {l} is not where its logarithm puts it"
+                ));
+            }
+        }
+    }
+    bad
+}
+
 /// What is wrong with one axis: its ticks (in order along the axis), its title, whether it runs
 /// across, and the chart's length that way.
 fn check_axis(
@@ -279,6 +319,17 @@ fn check_axis(
         Err(e) => return vec![format!("{name}: title {title_text:?}: {e}")],
     };
     let labels: Vec<&str> = ticks.iter().map(|t| t.text.as_str()).collect();
+    let logs: Option<Vec<f64>> = labels.iter().map(|l| log_label_number(l)).collect();
+    if let Some(values) = logs.filter(|v| !v.is_empty() && labels.iter().any(|l| l.contains("10")))
+    {
+        if exponent != 0 || offset != 0.0 {
+            bad.push(format!(
+                "{name}: a log axis with a factor or offset: {title_text:?}"
+            ));
+        }
+        bad.extend(check_log_axis(name, ticks, across, &values));
+        return bad;
+    }
     let numbers: Vec<f64> = match labels.iter().map(|l| label_number(l)).collect() {
         Ok(n) => n,
         Err(e) => return vec![format!("{name}: {e}")],
