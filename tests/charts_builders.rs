@@ -17,6 +17,11 @@ fn grid(n: usize, step: f64) -> Vec<f64> {
     (0..n).map(|i| i as f64 * step).collect()
 }
 
+/// A world line: (x, τ) points.
+fn world(tau: &[f64], x: &[f64]) -> Vec<(f64, f64)> {
+    x.iter().copied().zip(tau.iter().copied()).collect()
+}
+
 fn all_builders(tau: &[f64], x: &[f64], pairs: &[(f64, f64)]) -> Vec<Figure> {
     let signals = light_signals(tau, x, tau, x, 10);
     vec![
@@ -32,7 +37,7 @@ fn all_builders(tau: &[f64], x: &[f64], pairs: &[(f64, f64)]) -> Vec<Figure> {
             &[Curve::pairs("prediction", pairs)],
         ),
         speed_fraction(tau, x, x),
-        spacetime(tau, x, x, &signals),
+        spacetime(world(tau, x), Some(world(tau, x)), &signals, &signals),
     ]
 }
 
@@ -198,13 +203,17 @@ fn speed_fraction_shows_light_speed_when_it_matters() {
     assert_eq!(slow.series.len(), 1);
 }
 
+/// At equal scales (which the page's diagram does not use, as its x is scaled to the motion,
+/// but a figure may ask for) light signals are drawn at 45°.
 #[test]
 fn spacetime_light_signals_are_drawn_at_45_degrees() {
     let tau = grid(400, 0.01);
     let x1: Vec<f64> = tau.iter().map(|t| 0.6 + 0.2 * (3.0 * t).sin()).collect();
     let x2 = vec![-0.6; tau.len()];
     let r: Vec<f64> = tau.iter().zip(&x1).map(|(t, x)| t - (x + 0.6)).collect();
-    let fig = spacetime(&tau, &x1, &x2, &light_signals(&tau, &x1, &r, &x2, 40));
+    let signals = light_signals(&tau, &x1, &r, &x2, 40);
+    let fig =
+        spacetime(world(&tau, &x1), Some(world(&tau, &x2)), &signals, &[]).with_equal_aspect();
     let svg = to_svg(&fig, 700, 500).unwrap();
     let doc = roxmltree::Document::parse(&svg).unwrap();
     let c = Theme::light().colour(2);

@@ -36,16 +36,22 @@ export function svgBlob(widget, plot, width, height) {
   return new Blob([svg], { type: "image/svg+xml" });
 }
 
-/** The canvases of one plot, stacked (axes, then series) on white, as a PNG blob. */
-export function pngBlob(canvases) {
-  const [first] = canvases;
+/**
+ * The panels of one plot, each a list of stacked canvases (axes, then series), side by side
+ * on white, as a PNG blob.
+ */
+export function pngBlob(panels) {
   const out = document.createElement("canvas");
-  out.width = first.width;
-  out.height = first.height;
+  out.width = panels.reduce((sum, canvases) => sum + canvases[0].width, 0);
+  out.height = Math.max(...panels.map((canvases) => canvases[0].height));
   const ctx = out.getContext("2d");
   ctx.fillStyle = "#ffffff";
   ctx.fillRect(0, 0, out.width, out.height);
-  for (const canvas of canvases) ctx.drawImage(canvas, 0, 0, out.width, out.height);
+  let left = 0;
+  for (const canvases of panels) {
+    for (const canvas of canvases) ctx.drawImage(canvas, left, 0, canvases[0].width, canvases[0].height);
+    left += canvases[0].width;
+  }
   return new Promise((resolve, reject) => {
     out.toBlob((blob) => (blob ? resolve(blob) : reject(new Error("the plot could not be encoded as PNG"))), "image/png");
   });

@@ -7,6 +7,7 @@ import { startEmbed } from "./embed.js";
 import { attachShare, menuChoices, showIgnored } from "./share.js";
 import { applyValue, buildControls, refreshControls, syncPlayButton, wireControls } from "./controls.js";
 import { startTheme, themeInEffect, themeMenu } from "./theme.js";
+import { wirePlots } from "./plots.js";
 
 const widgets = new Map();          // chapter -> { widget, root }; each keeps its state while hidden
 let active = null;                  // chapter shown now
@@ -48,6 +49,11 @@ function ensureWidget(chapter, values) {
   const ignored = [...linkIgnored.splice(0), ...restoreValues(widget, values, described, page, menuChoices(root))];
   for (const item of ignored) if (item.control) applyValue(root, widget, item.name, item.value); // shows why beside it
   wireControls(root, widget, () => updateUrl("replace"));
+  wirePlots(root, widget, () => {
+    refreshControls(root, widget);
+    showScrub(root, widget);
+    updateUrl("replace");
+  });
   attachShare(root, widget, described, () => widgetState(chapter, widget, embedded, theme.asked()), embedded);
   showIgnored(root, ignored);
   if (!reducedMotion) widget.set_playing(true);
@@ -84,15 +90,18 @@ function showChapter(chapter, values, mode) {
   updateUrl(mode);
 }
 
+/** Puts the scrub slider's thumb where the widget's cursor is. */
+function showScrub(root, widget) {
+  const scrub = root.querySelector('[data-action="scrub"]');
+  if (document.activeElement !== scrub) scrub.value = String(Math.round(widget.scrub_position() * Number(scrub.max)));
+}
+
 function loop(now) {
   if (widgets.get(active)) {
     const { widget, root } = widgets.get(active);
     try {
       widget.frame(now);
-      const scrub = root.querySelector('[data-action="scrub"]');
-      if (widget.playing() && document.activeElement !== scrub) {
-        scrub.value = String(Math.round(widget.scrub_position() * Number(scrub.max)));
-      }
+      if (widget.playing()) showScrub(root, widget);
     } catch (error) {
       reportFailure(error);
       return; // a failed frame stops the loop instead of throwing sixty times a second
@@ -102,9 +111,10 @@ function loop(now) {
 }
 
 // Keys the focused control uses itself: text fields, selects and sliders take arrows and
-// space; a button takes space (it presses it) but not the arrows.
+// space; a button takes space (it presses it) but not the arrows; a focused plot takes the
+// arrows (its crosshair, see www/plots.js).
 function ownsKey(target, key) {
-  const control = key === " " ? "input, select, textarea, button" : "input, select, textarea";
+  const control = key === " " ? "input, select, textarea, button" : "input, select, textarea, .layers";
   return target.closest(control) !== null;
 }
 

@@ -109,11 +109,13 @@ function addPlotButtons(root, widget, chapter) {
     if (!button || !root.contains(button)) return;
     const i = Number(button.dataset.plot);
     const figure = button.closest("figure");
-    const canvases = [...figure.querySelectorAll("canvas")];
+    // One group of stacked canvases (axes, series) per panel, side by side.
+    const panels = [...figure.querySelectorAll(".layers")].map((layers) => [...layers.querySelectorAll("canvas")]);
     if (button.dataset.export === "png") {
-      download(await pngBlob(canvases), fileName(chapter, names[i], "png"));
+      download(await pngBlob(panels), fileName(chapter, names[i], "png"));
     } else {
-      const { width, height } = canvases[0].getBoundingClientRect();
+      const width = panels.reduce((sum, p) => sum + p[0].getBoundingClientRect().width, 0);
+      const { height } = panels[0][0].getBoundingClientRect();
       download(svgBlob(widget, i, width, height), fileName(chapter, names[i], "svg"));
     }
   });

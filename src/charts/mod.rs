@@ -99,7 +99,7 @@ pub use outliers::{
 pub use range::{data_bounds, nice_bounds, nice_step, AxisRange, GrowingRange, LiveRanges};
 pub use reduce::{reduce_to_columns, reduce_xy, ColumnReducer};
 pub use render::{draw, draw_axes, draw_series, to_svg, to_svg_with, Frame};
-pub use spacetime::{light_signals, spacetime, LightSignal, WINDOW_CROSSINGS};
+pub use spacetime::{light_signals, spacetime, LightSignal};
 pub use theme::{contrast_ratio, css, Theme, OKABE_ITO, THEMES};
 pub use ticks::{
     candidate_steps, compact_ticks_for_step, labelable, nice_ticks, tick_count, ticks_for_step,

@@ -1,7 +1,7 @@
 //! The spacetime diagram of the delayed models: position across, time up, the world lines of
 //! both masses and the light signals that carry the spring force from one to the other.
 
-use super::figure::{Figure, Series, SeriesStyle};
+use super::figure::{Figure, Marker, Series, SeriesStyle};
 
 /// One light signal, from the source mass at its retarded time to the test mass now; each
 /// event is (x, τ).
@@ -57,48 +57,42 @@ fn interpolate(t: &[f64], y: &[f64], at: f64) -> Option<f64> {
     Some(y0 + w * (y1 - y0))
 }
 
-/// How many light-crossing times of the largest separation the diagram shows.
-pub const WINDOW_CROSSINGS: f64 = 8.0;
-
-/// The last `WINDOW_CROSSINGS` × (largest separation) of τ, or `None` (fit everything) when the
-/// run is shorter or there is no finite separation. One mass: separation from the wall at 0.
-fn recent_window(tau: &[f64], x1: &[f64], x2: &[f64]) -> Option<(f64, f64)> {
-    let n = tau.len().min(x1.len());
-    let n = if x2.is_empty() { n } else { n.min(x2.len()) };
-    let sep = |i: usize| (x1[i] - x2.get(i).copied().unwrap_or(0.0)).abs();
-    let widest = (0..n)
-        .map(sep)
-        .filter(|s| s.is_finite())
-        .fold(0.0, f64::max);
-    let end = tau[..n].iter().rev().copied().find(|t| t.is_finite())?;
-    let start = tau[..n].iter().copied().find(|t| t.is_finite())?;
-    let window = WINDOW_CROSSINGS * widest;
-    (window > 0.0 && end - start > window).then_some((end - window, end))
-}
-
-/// The spacetime diagram: x across, τ up, equal scales so light runs at 45°; world lines of
-/// mass 1 and mass 2 (`x2` empty: one mass) and the light signals as separate segments.
-/// The τ range is the last `WINDOW_CROSSINGS` light-crossing times of the largest separation
-/// (with equal scales, a longer window would squeeze the motion to a vertical line); set
-/// `y_range` to show another one.
-pub fn spacetime(tau: &[f64], x1: &[f64], x2: &[f64], signals: &[LightSignal]) -> Figure {
-    let world =
-        |x: &[f64]| -> Vec<(f64, f64)> { x.iter().copied().zip(tau.iter().copied()).collect() };
-    let rays: Vec<(f64, f64)> = signals
-        .iter()
-        .flat_map(|s| [s.source, s.test, (f64::NAN, f64::NAN)])
-        .collect();
+/// The spacetime diagram: x across, τ up, the world lines of mass 1 and, if given, mass 2
+/// (as (x, τ) points) and the light signals as separate segments: `signals` thin, `now` (the
+/// signals received at the cursor) bold, their emission events marked. Both axes fit the
+/// data (x scaled to the motion, so the world lines fill the plot even when the run is long
+/// against the separation); set the ranges to show a window.
+pub fn spacetime(
+    mass1: Vec<(f64, f64)>,
+    mass2: Option<Vec<(f64, f64)>>,
+    signals: &[LightSignal],
+    now: &[LightSignal],
+) -> Figure {
+    let rays = |signals: &[LightSignal]| -> Vec<(f64, f64)> {
+        signals
+            .iter()
+            .flat_map(|s| [s.source, s.test, (f64::NAN, f64::NAN)])
+            .collect()
+    };
     let mut fig = Figure::new("Spacetime diagram", "position x", "time τ")
-        .with_series(Series::new("mass 1", world(x1), SeriesStyle::solid(0)))
-        .with_equal_aspect();
-    if !x2.is_empty() {
-        fig = fig.with_series(Series::new("mass 2", world(x2), SeriesStyle::solid(1)));
+        .with_series(Series::new("mass 1", mass1, SeriesStyle::solid(0)));
+    if let Some(mass2) = mass2 {
+        fig = fig.with_series(Series::new("mass 2", mass2, SeriesStyle::solid(1)));
     }
-    fig.y_range = recent_window(tau, x1, x2);
+    if !signals.is_empty() {
+        let thin = SeriesStyle::solid(2).with_width(0.8);
+        fig = fig.with_series(Series::new("", rays(signals), thin));
+    }
+    let emitted: Vec<(f64, f64)> = now.iter().map(|s| s.source).collect();
     fig.with_series(Series::new(
-        "light signals",
-        rays,
-        SeriesStyle::solid(2).with_width(1.0),
+        "light signals now",
+        rays(now),
+        SeriesStyle::solid(2).with_width(2.0),
+    ))
+    .with_series(Series::new(
+        "",
+        emitted,
+        SeriesStyle::markers(2, Marker::Square).with_width(1.0),
     ))
 }
 
@@ -132,32 +126,28 @@ mod tests {
     }
 
     #[test]
-    fn spacetime_has_world_lines_signal_segments_and_equal_aspect() {
-        let tau = [0.0, 1.0, 2.0];
+    fn spacetime_has_world_lines_and_signal_segments_fitted_to_the_motion() {
+        let world = |x: f64| vec![(x, 0.0), (x, 1.0), (x, 2.0)];
         let s = LightSignal {
             source: (-1.0, 0.0),
             test: (1.0, 2.0),
         };
-        let fig = spacetime(&tau, &[1.0, 1.0, 1.0], &[-1.0, -1.0, -1.0], &[s, s]);
-        assert!(fig.equal_aspect);
-        assert_eq!(fig.series.len(), 3);
+        let fig = spacetime(world(1.0), Some(world(-1.0)), &[s, s], &[s]);
+        assert!(!fig.equal_aspect && fig.x_range.is_none() && fig.y_range.is_none());
+        let labels: Vec<&str> = fig.series.iter().map(|s| s.label.as_str()).collect();
+        assert_eq!(labels, ["mass 1", "mass 2", "", "light signals now", ""]);
         assert_eq!(fig.series[0].points[2], (1.0, 2.0));
-        assert_eq!(fig.series[2].points.len(), 6);
-        assert_eq!(spacetime(&tau, &[0.0; 3], &[], &[]).series.len(), 2);
         assert_eq!(
-            fig.y_range, None,
-            "a run shorter than the window is shown whole"
+            fig.series[2].points.len(),
+            6,
+            "two thin segments with their breaks"
         );
-    }
-
-    #[test]
-    fn long_runs_show_the_last_light_crossing_times() {
-        let tau: Vec<f64> = (0..=1000).map(|i| f64::from(i) * 0.1).collect();
-        let x1: Vec<f64> = tau.iter().map(|t| 0.25 * t.cos()).collect();
-        let x2: Vec<f64> = x1.iter().map(|x| -x).collect();
-        let fig = spacetime(&tau, &x1, &x2, &[]);
-        let (lo, hi) = fig.y_range.unwrap();
-        assert!((hi - 100.0).abs() < 1e-9 && (hi - lo - WINDOW_CROSSINGS * 0.5).abs() < 1e-9);
-        assert_eq!(spacetime(&tau, &x1, &[], &[]).y_range, Some((98.0, 100.0)));
+        assert_eq!(fig.series[3].points.len(), 3);
+        assert_eq!(
+            fig.series[4].points,
+            vec![(-1.0, 0.0)],
+            "the emission event"
+        );
+        assert_eq!(spacetime(world(0.0), None, &[], &[]).series.len(), 3);
     }
 }

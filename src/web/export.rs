@@ -4,13 +4,18 @@
 //! The text-making parts name no browser API and are tested natively; the `Widget` methods the
 //! page's export buttons call exist only on wasm32.
 
-use crate::charts::{reduce_to_columns, to_svg, ChartError, Figure};
+use plotters::prelude::{IntoDrawingArea, SVGBackend};
+
+use crate::charts::{
+    draw, mark_clipped, nice_bounds, reduce_to_columns, ChartError, Figure, Theme,
+};
 
 use crate::csv::{sample_columns, trace_csv};
 
 use super::chapter::PlotKind;
-use super::figures::build;
+use super::plot_figure::{panel_figure, PanelAsk};
 use super::runner::View;
+use super::selection::Pick;
 use crate::experiment::Run;
 
 /// Columns per pixel of an exported plot's width: finer than the page, so print stays smooth.
@@ -36,18 +41,55 @@ fn reduce_for_print(fig: &mut Figure, width: u32) {
     }
 }
 
-/// The plot `kind` of `runs` as `view` shows it (cursor, time window), as an SVG document of
-/// `width` × `height` px.
+/// A panel's figure as the page shows it, ready for print: its clipped run (if any) set aside,
+/// with the y axis fitted to the others and the run marked where it leaves the plot.
+fn print_figure(kind: PlotKind, picks: &[Pick], view: &View, ask: &PanelAsk, width: u32) -> Figure {
+    let pf = panel_figure(kind, picks, view, ask);
+    let bounds = pf.clipped.and_then(|_| pf.fit_bounds());
+    let mut fig = pf.fig;
+    if let (Some(run), Some((lo, hi))) = (pf.clipped, bounds) {
+        let y = nice_bounds(lo, hi);
+        fig.y_range = Some(y);
+        fig.soft_ranges.1 = true;
+        let x = fig
+            .x_range
+            .or_else(|| crate::charts::data_bounds(&fig, None).0);
+        if let Some(x) = x {
+            mark_clipped(&mut fig, run, x, y);
+        }
+    }
+    reduce_for_print(&mut fig, width);
+    fig
+}
+
+/// The plot `kind` as `view` shows it (cursor, time window), each of `panels` (the runs each
+/// panel shows, asked as `asks` says) side by side, as an SVG document of `width` × `height`
+/// px.
 pub fn plot_svg(
     kind: PlotKind,
-    runs: &[Run],
+    panels: &[Vec<Pick>],
     view: &View,
-    width: u32,
-    height: u32,
+    asks: &[PanelAsk],
+    (width, height): (u32, u32),
 ) -> Result<String, ChartError> {
-    let mut fig = build(kind, runs, view);
-    reduce_for_print(&mut fig, width);
-    to_svg(&fig, width, height)
+    if width > 20_000 || height > 20_000 {
+        return Err(ChartError::TooLarge { width, height });
+    }
+    let theme = Theme::light().with_svg_fonts();
+    let count = panels.len().max(1);
+    let mut out = String::new();
+    {
+        let root = SVGBackend::with_string(&mut out, (width, height)).into_drawing_area();
+        let areas = root.split_evenly((1, count));
+        let each = width / count as u32;
+        for (i, (picks, area)) in panels.iter().zip(&areas).enumerate() {
+            let ask = asks.get(i).copied().unwrap_or_default();
+            draw(&print_figure(kind, picks, view, &ask, each), area, &theme)?;
+        }
+        root.present()
+            .map_err(|e| ChartError::Backend(e.to_string()))?;
+    }
+    Ok(out)
 }
 
 #[cfg(target_arch = "wasm32")]
@@ -72,16 +114,15 @@ mod wasm {
                 .ok_or_else(|| js_error(format!("run {run}: this widget has {count} runs")))
         }
 
-        /// Plot `plot` (in page order) as an SVG document of `width` × `height` px, as shown now.
+        /// Plot `plot` (in page order) as an SVG document of `width` × `height` px, as shown now
+        /// (the runs shown, in panels or overlaid, zoomed, on a log axis as on the page).
         pub fn export_svg(&self, plot: usize, width: u32, height: u32) -> Result<String, JsValue> {
-            let kinds = self.export_plot_kinds();
-            let kind = *kinds.get(plot).ok_or_else(|| {
-                js_error(format!(
-                    "plot {plot}: this widget has {} plots",
-                    kinds.len()
-                ))
-            })?;
-            plot_svg(kind, self.export_runs(), &self.export_view(), width, height)
+            let count = self.export_plot_kinds().len();
+            let (kind, asks) = self
+                .export_plot(plot)
+                .ok_or_else(|| js_error(format!("plot {plot}: this widget has {count} plots")))?;
+            let panels = self.export_selection().panels(kind, self.export_runs());
+            plot_svg(kind, &panels, &self.export_view(), &asks, (width, height))
                 .map_err(|e| js_error(e.to_string()))
         }
 
@@ -107,6 +148,17 @@ mod wasm {
 mod tests {
     use super::*;
 
+    use crate::web::selection::all;
+
+    fn svg(
+        kind: PlotKind,
+        runs: &[Run],
+        view: &View,
+        size: (u32, u32),
+    ) -> Result<String, ChartError> {
+        plot_svg(kind, &[all(runs)], view, &[PanelAsk::default()], size)
+    }
+
     #[test]
     fn every_plot_of_a_chapter_exports_as_an_svg_document() {
         use crate::web::chapter::Chapter;
@@ -116,7 +168,7 @@ mod tests {
             let settings = Settings::new(chapter);
             let runner = Runner::new(settings.runs(), 400).expect("the default runs start");
             for &kind in chapter.plots() {
-                let svg = plot_svg(kind, runner.runs(), &runner.view(), 480, 260).expect("drawn");
+                let svg = svg(kind, runner.runs(), &runner.view(), (480, 260)).expect("drawn");
                 assert!(
                     svg.starts_with("<svg width=\"480\" height=\"260\""),
                     "{kind:?}"
@@ -129,16 +181,66 @@ mod tests {
         }
         let settings = Settings::new(Chapter::Delayed);
         let runner = Runner::new(settings.runs(), 400).expect("the default runs start");
-        let svg = plot_svg(PlotKind::Position, runner.runs(), &runner.view(), 480, 260);
-        assert!(svg.expect("drawn").contains("Position"));
-        let huge = plot_svg(
+        let drawn = svg(
             PlotKind::Position,
             runner.runs(),
             &runner.view(),
-            50_000,
-            260,
+            (480, 260),
+        );
+        assert!(drawn.expect("drawn").contains("Position"));
+        let huge = svg(
+            PlotKind::Position,
+            runner.runs(),
+            &runner.view(),
+            (50_000, 260),
         );
         assert!(huge.is_err(), "an absurd size is an error, not a panic");
+    }
+
+    #[test]
+    fn panels_export_side_by_side_and_a_clipped_run_is_marked() {
+        use crate::web::chapter::Chapter;
+        use crate::web::runner::Runner;
+        use crate::web::selection::{Layout, Selection};
+        use crate::web::settings::Settings;
+        let mut s = Settings::new(Chapter::Delayed);
+        s.set("preset", "fig2.2").expect("preset");
+        s.set("method", "accurate").expect("method");
+        let r = Runner::new(s.runs(), 12_000).expect("runs");
+        let sel = Selection::new(3, Layout::Panels);
+        let panels = sel.panels(PlotKind::Position, r.runs());
+        let ask = PanelAsk {
+            panelled: true,
+            ..PanelAsk::default()
+        };
+        let doc = plot_svg(
+            PlotKind::Position,
+            &panels,
+            &r.view(),
+            &[ask; 3],
+            (1200, 300),
+        )
+        .expect("drawn");
+        for label in ["(a) a = 0.001", "(b) a = 0.01", "(c) a = 0.05"] {
+            assert!(
+                doc.contains(&format!("Position: {label}")),
+                "panel title {label}"
+            );
+        }
+        let overlaid = Selection::new(3, Layout::Overlay).panels(PlotKind::Position, r.runs());
+        let doc = plot_svg(
+            PlotKind::Position,
+            &overlaid,
+            &r.view(),
+            &[PanelAsk::default()],
+            (600, 300),
+        )
+        .expect("drawn");
+        assert!(
+            doc.contains(crate::charts::CLIPPED_NOTE),
+            "the legend says (c) is clipped"
+        );
+        assert!(doc.matches("<polygon").count() >= 2, "edge markers");
     }
 
     #[test]

@@ -7,8 +7,9 @@ use crate::trace::Column;
 
 use super::chapter::PlotKind;
 use super::figures_analysis as an;
-use super::recording::{history, run_style, span, upto};
+use super::recording::{history, run_style, span, tag, upto};
 use super::runner::View;
+use super::selection::Pick;
 use crate::experiment::Run;
 
 /// The caption (and accessible name) of a plot.
@@ -25,7 +26,9 @@ pub fn caption(kind: PlotKind) -> &'static str {
         PlotKind::Spectrum => "Spectrum of x₁, with the undelayed frequency √2/2π.",
         PlotKind::Delay => "The delay τ − r: how old the news each test mass feels is.",
         PlotKind::HalfPeriod => "Half periods against time with the thesis's and the adiabatic prediction.",
-        PlotKind::Spacetime => "Spacetime: world lines of both masses, light signals at 45°.",
+        PlotKind::Spacetime => {
+            "Spacetime: world lines of both masses over the whole run (or its last periods), and the light signals each mass feels at the cursor, sent by the other at its retarded time."
+        }
     }
 }
 
@@ -72,95 +75,120 @@ fn xy(run: &Run, view: &View, x: Column, y: Column) -> Vec<(f64, f64)> {
 fn time_plot(
     title: &str,
     y_label: &str,
-    runs: &[Run],
+    runs: &[Pick],
     view: &View,
     c1: Column,
     c2: Column,
 ) -> Figure {
     let mut curves = Vec::new();
-    let single_pair = matches!(runs, [run] if run.params().is_two_mass());
-    for (i, run) in runs.iter().enumerate() {
-        let t = span(run, view, Column::Tau);
-        let style = run_style(i, run);
+    let mut owners = Vec::new();
+    let single_pair = matches!(runs, [p] if p.run.params().is_two_mass());
+    for p in runs {
+        let (run, t) = (p.run, span(p.run, view, Column::Tau));
+        let style = run_style(p.colour, run);
         if single_pair {
             // One pair of masses: each mass in its own colour, named in the legend.
             curves.push(Curve::xy("mass 1", t, span(run, view, c1)).styled(style));
-            let second = SeriesStyle::solid(1).with_width(1.2);
+            let second = SeriesStyle::solid(p.colour + 1).with_width(1.2);
             curves.push(Curve::xy("mass 2", t, span(run, view, c2)).styled(second));
+            owners.extend([p.id, p.id]);
             continue;
         }
         curves.push(Curve::xy(&run.spec().label, t, span(run, view, c1)).styled(style));
+        owners.push(p.id);
         if run.params().is_two_mass() {
             curves.push(Curve::xy("", t, span(run, view, c2)).styled(style.with_width(0.8)));
+            owners.push(p.id);
         }
     }
     let mut fig = line_figure(title, "time τ", y_label, &curves)
         .with_legend(runs.len() > 1 || single_pair)
         .with_x_range(view.from, view.to);
-    for (i, run) in runs.iter().enumerate() {
-        if let Some(p) = xy(run, view, Column::Tau, c1).last().copied() {
-            fig.series.push(Series::new(
-                "",
-                vec![p],
-                SeriesStyle::markers(i, Marker::Circle),
-            ));
+    tag(&mut fig, &owners);
+    for p in runs {
+        if let Some(now) = xy(p.run, view, Column::Tau, c1).last().copied() {
+            let style = SeriesStyle::markers(p.colour, Marker::Circle);
+            fig.series
+                .push(Series::new("", vec![now], style).of_run(p.id));
         }
     }
     fig
 }
 
-/// Energy: E − E₀ for one run (the charts' energy plot); E/E₀ per run when several are compared.
-fn energy(runs: &[Run], tau: f64) -> Figure {
-    if let [run] = runs {
-        let (t, e) = history(upto(run, tau, Column::Tau), upto(run, tau, Column::Energy));
+/// A marker at the last point of every series that has one, in its colour and run.
+fn mark_ends(fig: &mut Figure) {
+    let ends: Vec<Series> = fig
+        .series
+        .iter()
+        .filter_map(|s| {
+            let p = *s.points.last()?;
+            let style = SeriesStyle::markers(s.style.colour, Marker::Circle);
+            Some(Series {
+                label: String::new(),
+                points: vec![p],
+                style,
+                run: s.run,
+            })
+        })
+        .collect();
+    fig.series.extend(ends);
+}
+
+/// Energy: E − E₀ for one run (the charts' energy plot), (E − E₀)/E₀ per run when several are
+/// compared, and |E − E₀|/E₀ for every run on a log axis (`log`).
+fn energy(runs: &[Pick], tau: f64, log: bool) -> Figure {
+    if let ([p], false) = (runs, log) {
+        let (t, e) = history(
+            upto(p.run, tau, Column::Tau),
+            upto(p.run, tau, Column::Energy),
+        );
         let mut fig = charts::energy(&t, &e);
-        let now = fig.series.first().and_then(|s| s.points.last().copied());
-        if let Some(p) = now {
-            fig.series.push(Series::new(
-                "",
-                vec![p],
-                SeriesStyle::markers(0, Marker::Circle),
-            ));
-        }
+        tag(&mut fig, &[p.id]);
+        mark_ends(&mut fig);
         return fig;
     }
     let ratios: Vec<(Vec<f64>, Vec<f64>)> = runs
         .iter()
-        .map(|run| {
-            let (t, e) = history(upto(run, tau, Column::Tau), upto(run, tau, Column::Energy));
+        .map(|p| {
+            let (t, e) = history(
+                upto(p.run, tau, Column::Tau),
+                upto(p.run, tau, Column::Energy),
+            );
             let e0 = e.first().copied().filter(|v| *v != 0.0).unwrap_or(1.0);
-            (t, e.iter().map(|v| (v - e0) / e0.abs()).collect())
+            let change = |v: &f64| {
+                if log {
+                    (v - e0).abs() / e0.abs()
+                } else {
+                    (v - e0) / e0.abs()
+                }
+            };
+            (t, e.iter().map(change).collect())
         })
         .collect();
     // Conserved energies change by 1e-6 or so: the axis puts the power of ten in its title.
     let curves: Vec<Curve> = runs
         .iter()
         .zip(&ratios)
-        .enumerate()
-        .map(|(i, (run, (t, r)))| Curve::xy(&run.spec().label, t, r).styled(run_style(i, run)))
+        .map(|(p, (t, r))| Curve::xy(&p.run.spec().label, t, r).styled(run_style(p.colour, p.run)))
         .collect();
-    let mut fig = line_figure("Relative energy change", "time τ", "(E − E₀) / E₀", &curves);
-    let ends: Vec<(usize, (f64, f64))> = fig
-        .series
-        .iter()
-        .filter_map(|s| s.points.last().map(|p| (s.style.colour, *p)))
-        .collect();
-    for (colour, p) in ends {
-        fig.series.push(Series::new(
-            "",
-            vec![p],
-            SeriesStyle::markers(colour, Marker::Circle),
-        ));
-    }
+    let y_label = if log {
+        "|E − E₀| / E₀"
+    } else {
+        "(E − E₀) / E₀"
+    };
+    let mut fig = line_figure("Relative energy change", "time τ", y_label, &curves)
+        .with_legend(runs.len() > 1);
+    tag(&mut fig, &runs.iter().map(|p| p.id).collect::<Vec<_>>());
+    mark_ends(&mut fig);
     fig
 }
 
 /// Phase portrait of mass 1 over the view's window: (x, p) for relativistic models, (x, v)
 /// otherwise; one orbit per run, thinned, with the present marked.
-fn phase(runs: &[Run], view: &View) -> Figure {
+fn phase(runs: &[Pick], view: &View) -> Figure {
     let relativistic = runs
         .first()
-        .is_some_and(|r| r.params().model.is_relativistic());
+        .is_some_and(|p| p.run.params().model.is_relativistic());
     let (col, label) = if relativistic {
         (Column::P1, "momentum p₁")
     } else {
@@ -168,32 +196,38 @@ fn phase(runs: &[Run], view: &View) -> Figure {
     };
     let orbits: Vec<Vec<(f64, f64)>> = runs
         .iter()
-        .map(|run| thin(xy(run, view, Column::X1, col), PHASE_POINTS))
+        .map(|p| thin(xy(p.run, view, Column::X1, col), PHASE_POINTS))
         .collect();
     let curves: Vec<Curve> = runs
         .iter()
         .zip(&orbits)
-        .enumerate()
-        .map(|(i, (run, orbit))| Curve::pairs(&run.spec().label, orbit).styled(run_style(i, run)))
+        .map(|(p, orbit)| {
+            Curve::pairs(&p.run.spec().label, orbit).styled(run_style(p.colour, p.run))
+        })
         .collect();
     let mut fig =
         line_figure("Phase portrait", "position x₁", label, &curves).with_legend(runs.len() > 1);
-    for (i, orbit) in orbits.iter().enumerate() {
-        if let Some(p) = orbit.last().copied() {
-            fig.series.push(Series::new(
-                "",
-                vec![p],
-                SeriesStyle::markers(i, Marker::Circle),
-            ));
-        }
-    }
+    tag(&mut fig, &runs.iter().map(|p| p.id).collect::<Vec<_>>());
+    mark_ends(&mut fig);
     fig
 }
 
-/// Builds the figure of one plot for the runs as `view` shows them.
-pub fn build(kind: PlotKind, runs: &[Run], view: &View) -> Figure {
+/// What a plot is asked to show besides the runs.
+#[derive(Debug, Clone, Copy, Default, PartialEq)]
+pub struct Options {
+    /// A log y axis, where the plot offers one (energy as |E − E₀|/E₀).
+    pub log: bool,
+    /// The spacetime diagram: only the last few periods before the cursor, at equal scales
+    /// (light at 45°), instead of the whole run.
+    pub recent: bool,
+}
+
+/// Builds the figure of one plot for the runs `runs` as `view` shows them (on a log y axis
+/// when asked and offered).
+pub fn build(kind: PlotKind, runs: &[Pick], view: &View, options: Options) -> Figure {
     let tau = view.tau;
-    match kind {
+    let log = options.log && kind.offers_log();
+    let mut fig = match kind {
         PlotKind::Position => {
             time_plot("Position", "position x", runs, view, Column::X1, Column::X2)
         }
@@ -208,22 +242,26 @@ pub fn build(kind: PlotKind, runs: &[Run], view: &View) -> Figure {
             );
             let fast = runs
                 .iter()
-                .any(|r| span(r, view, Column::V1).iter().any(|v| v.abs() > 0.5));
+                .any(|p| span(p.run, view, Column::V1).iter().any(|v| v.abs() > 0.5));
             if fast {
                 fig.with_hline(1.0, "c").with_hline(-1.0, "−c")
             } else {
                 fig
             }
         }
-        PlotKind::Energy => energy(runs, tau),
+        PlotKind::Energy => energy(runs, tau, log),
         PlotKind::Phase => phase(runs, view),
         PlotKind::PeriodAmplitude => an::period_amplitude(runs, tau),
         PlotKind::Envelope => an::envelope(runs, tau),
         PlotKind::Spectrum => an::spectrum(runs, tau),
         PlotKind::Delay => an::delay(runs, tau),
         PlotKind::HalfPeriod => an::half_period(runs, tau),
-        PlotKind::Spacetime => an::spacetime(runs, tau),
+        PlotKind::Spacetime => super::figures_spacetime::spacetime(runs, tau, options.recent),
+    };
+    if log {
+        charts::to_log_y(&mut fig);
     }
+    fig
 }
 
 #[cfg(test)]
@@ -240,7 +278,12 @@ mod tests {
             for steps in [0, 2000] {
                 runner.advance_live(steps);
                 for &kind in chapter.plots() {
-                    let fig = build(kind, runner.runs(), &runner.view());
+                    let fig = build(
+                        kind,
+                        &crate::web::selection::all(runner.runs()),
+                        &runner.view(),
+                        Options::default(),
+                    );
                     let points: usize = fig.series.iter().map(|s| s.points.len()).sum();
                     let needs_data = kind == PlotKind::Spectrum && steps == 0; // 16 rows at least
                     assert!(

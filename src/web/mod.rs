@@ -12,11 +12,15 @@ pub mod energy_scale;
 pub mod export;
 pub mod figures;
 mod figures_analysis;
+mod figures_spacetime;
+pub mod plot_figure;
+pub mod plot_nav;
 pub mod readout;
 pub mod recording;
 pub mod runner;
 pub mod scene_json;
 pub mod scene_layout;
+pub mod selection;
 pub mod setting_specs;
 pub mod settings;
 pub mod track;
@@ -24,7 +28,11 @@ pub mod track;
 #[cfg(target_arch = "wasm32")]
 mod bench;
 #[cfg(target_arch = "wasm32")]
+mod layout_bar;
+#[cfg(target_arch = "wasm32")]
 mod panic;
+#[cfg(target_arch = "wasm32")]
+mod plot_panel;
 #[cfg(target_arch = "wasm32")]
 mod plots;
 #[cfg(target_arch = "wasm32")]
@@ -37,6 +45,8 @@ mod scene_parts;
 mod surface;
 #[cfg(target_arch = "wasm32")]
 mod widget;
+#[cfg(target_arch = "wasm32")]
+mod widget_plots;
 
 #[cfg(target_arch = "wasm32")]
 pub use bench::core_steps_per_second;

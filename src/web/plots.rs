@@ -1,142 +1,146 @@
-//! Live plots on canvas: each plot is two stacked canvases, the axes layer (title, legend,
-//! mesh, labels: drawn only when the ranges change, since text is what costs) and the series
-//! layer (cleared and redrawn each frame, every series reduced to the plot's pixel columns).
+//! Live plots on the page: each plot is a `<figure>` with its legend (real buttons for the
+//! runs, beside the canvases), its tools (log scale, reset zoom, the spacetime window) and one
+//! panel per group of runs it shows (all shown runs overlaid, or one run each side by side).
+//! What it shows is drawn from the widget's [`Selection`] and the plot's own [`PlotNav`]
+//! (zoom and crosshair): the page's JavaScript only forwards pointer and key events.
 
-use plotters::prelude::IntoDrawingArea;
-use plotters_canvas::CanvasBackend;
 use wasm_bindgen::{JsCast, JsValue};
-use web_sys::{Element, HtmlCanvasElement};
+use web_sys::{Document, Element};
 
-use crate::charts::{
-    css, data_bounds, draw_axes, draw_series, labels_json, reduce_to_columns, ChartError, Figure,
-    Frame, GrowingRange, LiveRanges, Theme,
-};
-
-use super::chapter::PlotKind;
-use super::figures::{build, caption, is_history};
-use super::runner::View;
-use super::surface::Surface;
+use crate::charts::{AxisRange, Figure, Theme, ZoomLimits};
 use crate::experiment::Run;
 
-/// One live plot: its canvases, the frame its axes were drawn with, and its growing ranges.
+use super::chapter::PlotKind;
+use super::figures::{caption, is_history, Options};
+use super::plot_figure::{legend, panel_figure, LegendEntry, PanelAsk};
+use super::plot_nav::PlotNav;
+use super::plot_panel::{hex, Overlay, PanelView};
+use super::runner::View;
+use super::selection::Selection;
+
+/// What a plot must redraw at the next frame, beyond what the frame draws anyway.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord)]
+pub enum Stale {
+    /// Nothing.
+    No,
+    /// The series layer only (crosshair, dragged box).
+    Overlay,
+    /// Everything (zoom, log scale, runs shown).
+    Full,
+}
+
+/// One live plot: its elements, panels, the reader's zoom and crosshair, and its options.
 pub struct PlotView {
     kind: PlotKind,
-    axes: Surface,
-    series: Surface,
-    frame: Option<Frame>,
-    ranges: LiveRanges,
-    /// When it was last drawn (ms, the frame clock).
+    index: usize,
+    legend: Element,
+    tools: Element,
+    panel_box: Element,
+    panels: Vec<PanelView>,
+    /// The runs of each panel as last laid out.
+    ids: Vec<Vec<usize>>,
+    /// Zoom and crosshair.
+    pub nav: PlotNav,
+    /// The box being dragged: its panel and corners (CSS px of the panel).
+    pub drag: Option<(usize, (f64, f64), (f64, f64))>,
+    /// A log y axis (where offered).
+    pub log: bool,
+    /// The spacetime diagram's last few periods instead of the whole run.
+    pub recent: bool,
+    legend_key: String,
     drawn_ms: f64,
-    /// The y label last drawn: a new one (a new unit) starts the y range afresh.
-    y_label: String,
+    stale: Stale,
 }
 
-fn canvas(document: &web_sys::Document, class: &str) -> Result<HtmlCanvasElement, JsValue> {
-    let canvas = document
-        .create_element("canvas")?
-        .dyn_into::<HtmlCanvasElement>()?;
-    canvas.set_class_name(class);
-    Ok(canvas)
+fn element(document: &Document, tag: &str, class: &str) -> Result<Element, JsValue> {
+    let e = document.create_element(tag)?;
+    e.set_class_name(class);
+    Ok(e)
 }
 
-/// Grows `range` to hold `bounds`, unless they are a single value (a run's first sample): a
-/// range grown around one value would be arbitrary and, never shrinking, would stay so.
-fn grow(range: &mut GrowingRange, bounds: Option<(f64, f64)>) {
-    if let Some((lo, hi)) = bounds {
-        if hi - lo > 1e-12 * lo.abs().max(hi.abs()) {
-            range.update(lo, hi);
-        }
-    }
-}
-
-fn js(e: impl std::fmt::Display) -> JsValue {
-    js_sys::Error::new(&e.to_string()).into()
+fn button(document: &Document, action: &str, text: &str) -> Result<Element, JsValue> {
+    let b = element(document, "button", "plot-tool")?;
+    b.set_attribute("type", "button")?;
+    b.set_attribute("data-plot-action", action)?;
+    b.set_text_content(Some(text));
+    Ok(b)
 }
 
 impl PlotView {
-    /// Adds the plot's `<figure>` (two canvases and a caption) to `container`.
-    pub fn create(container: &Element, kind: PlotKind) -> Result<PlotView, JsValue> {
+    /// Adds plot number `index` of kind `kind` (a `<figure>`: legend, tools, panels,
+    /// caption) to `container`.
+    pub fn create(container: &Element, kind: PlotKind, index: usize) -> Result<PlotView, JsValue> {
         let document = container
             .owner_document()
             .ok_or_else(|| JsValue::from_str("the plot container is not in a document"))?;
-        let figure = document.create_element("figure")?;
-        let layers = document.create_element("div")?;
-        layers.set_class_name("layers");
-        let axes = canvas(&document, "axes")?;
-        axes.set_attribute("role", "img")?;
-        axes.set_attribute("aria-label", caption(kind))?;
-        let series = canvas(&document, "series")?;
-        series.set_attribute("aria-hidden", "true")?;
-        layers.append_child(&axes)?;
-        layers.append_child(&series)?;
+        let figure = element(&document, "figure", "plot")?;
+        figure.set_attribute("data-plot-index", &index.to_string())?;
+        figure.set_attribute("data-plot-kind", kind.name())?;
+        let legend = element(&document, "div", "legend")?;
+        legend.set_attribute("role", "group")?;
+        legend.set_attribute("aria-label", &format!("Legend of the {} plot", kind.name()))?;
+        let tools = element(&document, "div", "plot-tools")?;
+        let mut wanted = Vec::new();
+        if kind.offers_log() {
+            wanted.push(("log", "Log scale"));
+        }
+        if kind == PlotKind::Spacetime {
+            wanted.push(("recent", "Last 3 periods only"));
+        }
+        if kind.is_time_plot() {
+            wanted.push(("reset", "Reset zoom"));
+        }
+        for (action, text) in wanted {
+            let b = button(&document, action, text)?;
+            tools.append_child(&b)?;
+        }
+        let panel_box = element(&document, "div", "panels")?;
         let text = document.create_element("figcaption")?;
         text.set_text_content(Some(caption(kind)));
-        figure.append_child(&layers)?;
-        figure.append_child(&text)?;
+        let head = element(&document, "div", "plot-head")?;
+        head.append_child(&legend)?;
+        head.append_child(&tools)?;
+        for part in [&head, &panel_box, &text] {
+            figure.append_child(part)?;
+        }
         container.append_child(&figure)?;
         Ok(PlotView {
             kind,
-            axes: Surface::new(axes)?,
-            series: Surface::new(series)?,
-            frame: None,
-            ranges: LiveRanges::new(),
+            index,
+            legend,
+            tools,
+            panel_box,
+            panels: Vec::new(),
+            ids: Vec::new(),
+            nav: PlotNav::default(),
+            drag: None,
+            log: false,
+            recent: false,
+            legend_key: String::new(),
             drawn_ms: f64::NEG_INFINITY,
-            y_label: String::new(),
+            stale: Stale::Full,
         })
     }
 
-    /// Refits both canvases to their CSS size × dpr; true (and axes due) if either changed.
+    /// Its kind.
+    pub fn kind(&self) -> PlotKind {
+        self.kind
+    }
+
+    /// Refits every panel's canvases; true (and axes due) if any changed.
     pub fn fit(&mut self) -> bool {
-        let changed = self.axes.fit() | self.series.fit();
-        if changed {
-            self.frame = None;
-        }
-        changed
+        self.panels.iter_mut().fold(false, |r, p| p.fit() | r)
     }
 
-    /// Forgets the ranges (a new run). The axes on the canvas stay until the new run's ranges
-    /// differ from them: recomputing a figure with the same ranges redraws no text.
+    /// Forgets ranges, zoom and crosshair (a new run).
     pub fn reset(&mut self) {
-        self.ranges.reset();
-    }
-
-    /// Settles the figure's ranges; true when the axes must be redrawn. A fixed range is kept
-    /// (and redrawn when it changes); an automatic one grows in nice steps and never shrinks.
-    fn fit_ranges(&mut self, fig: &mut Figure) -> bool {
-        if fig.y_label != self.y_label {
-            self.ranges.y.reset();
-            self.y_label.clone_from(&fig.y_label);
+        for p in &mut self.panels {
+            p.reset_ranges();
+            p.zoom_y = None;
         }
-        // Growing ranges are the view's choice: the axes may round them out to whole ticks.
-        if fig.x_range.is_none() {
-            let (x, _) = data_bounds(fig, None);
-            grow(&mut self.ranges.x, x);
-            fig.x_range = self.ranges.x.range();
-            fig.soft_ranges.0 = true;
-        }
-        if fig.y_range.is_none() {
-            let (_, y) = data_bounds(fig, fig.x_range);
-            grow(&mut self.ranges.y, y);
-            fig.y_range = self.ranges.y.range();
-            fig.soft_ranges.1 = true;
-        }
-        self.frame.as_ref().is_none_or(|f| !f.matches(fig))
-    }
-
-    /// A canvas too small for axes and a plot (a very narrow window) says so instead.
-    fn too_small(&mut self, theme: &Theme) -> Result<(), JsValue> {
-        self.frame = None;
-        for surface in [&self.axes, &self.series] {
-            let (w, h) = surface.device_size();
-            surface.ctx.set_transform(1.0, 0.0, 0.0, 1.0, 0.0, 0.0)?;
-            surface.ctx.clear_rect(0.0, 0.0, f64::from(w), f64::from(h));
-        }
-        self.axes.use_css_pixels()?;
-        self.axes.ctx.set_fill_style_str(&css(theme.text));
-        self.axes.ctx.set_font("13px sans-serif");
-        self.axes
-            .ctx
-            .fill_text("Too small to plot: widen the window.", 8.0, 20.0)
+        self.nav = PlotNav::default();
+        self.drag = None;
+        self.stale = Stale::Full;
     }
 
     /// Whether this plot shows the whole recording (refreshed a few times a second).
@@ -144,18 +148,136 @@ impl PlotView {
         is_history(self.kind)
     }
 
+    /// What it must redraw beyond what the frame draws anyway.
+    pub fn stale(&self) -> Stale {
+        self.stale
+    }
+
+    /// Asks for a redraw of at least `what` at the next frame.
+    pub fn mark(&mut self, what: Stale) {
+        self.stale = self.stale.max(what);
+    }
+
     /// When it was last drawn (ms), or -inf if its canvases hold nothing valid.
     pub fn drawn_ms(&self) -> f64 {
-        if self.frame.is_some() {
+        if self.panels.iter().all(|p| p.last.is_some()) && !self.panels.is_empty() {
             self.drawn_ms
         } else {
             f64::NEG_INFINITY
         }
     }
 
+    /// Panel `panel`, if it exists.
+    pub fn panel(&self, panel: usize) -> Option<&PanelView> {
+        self.panels.get(panel)
+    }
+
+    /// Panel `panel`, if it exists, to change its zoom.
+    pub fn panel_mut(&mut self, panel: usize) -> Option<&mut PanelView> {
+        self.panels.get_mut(panel)
+    }
+
+    /// The time range panel `panel` shows now (its drawn x range).
+    pub fn shown_x(&self, panel: usize) -> Option<AxisRange> {
+        self.panels.get(panel)?.mapping().map(|m| m.x)
+    }
+
+    /// Forgets every panel's growing ranges (after a zoom or a change of what is shown).
+    pub fn refit(&mut self) {
+        for p in &mut self.panels {
+            p.reset_ranges();
+        }
+        self.mark(Stale::Full);
+    }
+
+    /// Clears every panel's box zoom.
+    pub fn clear_zoom_y(&mut self) -> bool {
+        let mut any = false;
+        for p in &mut self.panels {
+            any |= p.zoom_y.take().is_some();
+        }
+        any
+    }
+
+    /// The panels' asks: what each is asked to show.
+    pub fn asks(&self) -> Vec<PanelAsk> {
+        let panelled = self.ids.len() > 1;
+        let ask = |zoom_y| PanelAsk {
+            options: Options {
+                log: self.log,
+                recent: self.recent,
+            },
+            zoom_x: self.nav.zoom_x,
+            zoom_y,
+            panelled,
+        };
+        if self.panels.is_empty() {
+            return vec![ask(None)];
+        }
+        self.panels.iter().map(|p| ask(p.zoom_y)).collect()
+    }
+
+    /// Limits on zooming a time plot: no narrower than a thousandth of the view's window, and
+    /// inside the recording (from release to the later of the head and the window's end).
+    pub fn limits(view: &View, head: f64) -> ZoomLimits {
+        let window = (view.to - view.from).max(1e-9);
+        ZoomLimits {
+            min_span: window * 1e-3,
+            bounds: Some((0.0, head.max(view.to))),
+        }
+    }
+
+    /// Lays the panels out for `groups` (the run ids of each): new panels when they changed.
+    fn lay_out(&mut self, groups: Vec<Vec<usize>>) -> Result<(), JsValue> {
+        if groups == self.ids && !self.panels.is_empty() {
+            return Ok(());
+        }
+        for p in self.panels.drain(..) {
+            p.remove();
+        }
+        for i in 0..groups.len() {
+            let panel = PanelView::create(&self.panel_box, (self.index, i), caption(self.kind))?;
+            panel.layers.set_attribute(
+                "tabindex",
+                if self.kind.is_time_plot() { "0" } else { "-1" },
+            )?;
+            if self.kind.is_time_plot() {
+                panel.layers.set_attribute("aria-keyshortcuts", "ArrowLeft ArrowRight Home End Enter + - 0 Shift+ArrowLeft Shift+ArrowRight Escape")?;
+                panel.layers.set_attribute("title", "Click or Enter: move the playback cursor here. Drag: zoom to a box; wheel (once the plot has focus) or pinch: zoom in time; Shift+drag: pan; double-click or 0: reset. Keys: ← → crosshair, Shift+← → pan, + − zoom.")?;
+            }
+            self.panels.push(panel);
+        }
+        let several = groups.len() > 1;
+        self.panel_box.set_class_name(if several {
+            "panels side-by-side"
+        } else {
+            "panels"
+        });
+        if let Some(figure) = self.panel_box.parent_element() {
+            figure.set_class_name(if several { "plot panelled" } else { "plot" });
+        }
+        self.ids = groups;
+        for p in &mut self.panels {
+            p.fit();
+        }
+        Ok(())
+    }
+
+    /// What panel `i` draws over its series.
+    fn overlay(&self, i: usize) -> Overlay {
+        Overlay {
+            hover: self.nav.hover,
+            drag: self.drag.filter(|d| d.0 == i).map(|d| (d.1, d.2)),
+        }
+    }
+
     /// Forgets the axes drawn (a new theme): the next draw redraws them.
     pub fn restyle(&mut self) {
-        self.frame = None;
+        for p in &mut self.panels {
+            p.restyle();
+        }
+        self.legend_key.clear();
+        self.mark(Stale::Full);
     }
 
     /// Redraws the plot for the runs as `view` shows them, at frame time `now_ms`, in `theme`.
@@ -163,44 +285,133 @@ impl PlotView {
         &mut self,
         runs: &[Run],
         view: &View,
+        selection: &Selection,
         now_ms: f64,
         theme: &Theme,
     ) -> Result<(), JsValue> {
         self.drawn_ms = now_ms;
-        let theme = theme.clone().with_scale(self.axes.dpr);
-        let mut fig = build(self.kind, runs, view);
-        let grew = self.fit_ranges(&mut fig);
-        let frame = match (&self.frame, grew) {
-            (Some(frame), false) => frame.clone(),
-            _ => {
-                let backend = CanvasBackend::with_canvas_object(self.axes.canvas.clone())
-                    .ok_or_else(|| JsValue::from_str("the plot canvas has no 2d context"))?;
-                let frame = match draw_axes(&fig, &backend.into_drawing_area(), &theme) {
-                    Ok(frame) => frame,
-                    Err(ChartError::TooSmall { .. }) => return self.too_small(&theme),
-                    Err(e) => return Err(js(e)),
-                };
-                // What the axes say and where, for tools and the end-to-end tests.
-                let canvas = &self.axes.canvas;
-                canvas.set_attribute("data-labels", &labels_json(frame.labels()))?;
-                let (l, t, w, h) = frame.plot_rect();
-                canvas.set_attribute("data-plot", &format!("{l},{t},{w},{h}"))?;
-                self.frame = Some(frame.clone());
-                frame
-            }
-        };
-        for s in &mut fig.series {
-            s.points = reduce_to_columns(&s.points, frame.x_range(), frame.plot_width());
+        self.stale = Stale::No;
+        let groups = selection.panels(self.kind, runs);
+        self.lay_out(
+            groups
+                .iter()
+                .map(|g| g.iter().map(|p| p.id).collect())
+                .collect(),
+        )?;
+        let asks = self.asks();
+        for (i, picks) in groups.iter().enumerate() {
+            let scaled = theme.clone().with_scale(self.panels[i].dpr());
+            let pf = panel_figure(self.kind, picks, view, &asks[i]);
+            let overlay = self.overlay(i);
+            self.panels[i].draw(pf, &scaled, &overlay)?;
         }
-        let (w, h) = self.series.device_size();
-        self.series
-            .ctx
-            .set_transform(1.0, 0.0, 0.0, 1.0, 0.0, 0.0)?;
-        self.series
-            .ctx
-            .clear_rect(0.0, 0.0, f64::from(w), f64::from(h));
-        let backend = CanvasBackend::with_canvas_object(self.series.canvas.clone())
-            .ok_or_else(|| JsValue::from_str("the plot canvas has no 2d context"))?;
-        draw_series(&fig, &backend.into_drawing_area(), &frame, &theme).map_err(js)
+        let figs: Vec<&Figure> = self.panels.iter().filter_map(|p| p.last.as_ref()).collect();
+        let clipped = self.panels.first().and_then(|p| p.clipped);
+        let entries = legend(&figs, runs, selection, clipped);
+        self.show_legend(&entries, theme)?;
+        self.show_tools()
+    }
+
+    /// Redraws what is stale: everything, or only the series layers from the last figures.
+    pub fn refresh(
+        &mut self,
+        runs: &[Run],
+        view: &View,
+        selection: &Selection,
+        now_ms: f64,
+        theme: &Theme,
+    ) -> Result<(), JsValue> {
+        match self.stale {
+            Stale::No => Ok(()),
+            Stale::Full => self.draw(runs, view, selection, now_ms, theme),
+            Stale::Overlay => {
+                self.stale = Stale::No;
+                for i in 0..self.panels.len() {
+                    let scaled = theme.clone().with_scale(self.panels[i].dpr());
+                    let overlay = self.overlay(i);
+                    self.panels[i].redraw_overlay(&scaled, &overlay)?;
+                }
+                Ok(())
+            }
+        }
+    }
+
+    /// The legend's entries as buttons (runs) and keys, rebuilt only when they change.
+    fn show_legend(&mut self, entries: &[LegendEntry], theme: &Theme) -> Result<(), JsValue> {
+        let key = format!("{entries:?}");
+        if key == self.legend_key {
+            return Ok(());
+        }
+        self.legend_key = key;
+        let document = self
+            .legend
+            .owner_document()
+            .ok_or_else(|| JsValue::from_str("the legend is not in a document"))?;
+        self.legend.set_inner_html("");
+        for e in entries {
+            let item = match e.run {
+                Some(id) => {
+                    let b = element(&document, "button", "legend-run")?;
+                    b.set_attribute("type", "button")?;
+                    b.set_attribute("data-run", &id.to_string())?;
+                    b.set_attribute("aria-pressed", if e.shown { "true" } else { "false" })?;
+                    let verb = if e.shown { "Hide" } else { "Show" };
+                    b.set_attribute("title", &format!("{verb} this run in every plot"))?;
+                    b
+                }
+                None => element(&document, "span", "legend-key")?,
+            };
+            if let Some(style) = e.style {
+                let swatch = element(&document, "span", "swatch")?;
+                let colour = hex(theme.colour(style.colour));
+                let css = if style.line {
+                    let kind = if style.dashed { "dashed" } else { "solid" };
+                    format!("border-top: {:.1}px {kind} {colour}", style.width.max(1.5))
+                } else {
+                    format!(
+                        "background: {colour}; border-radius: 50%; height: 0.5rem; width: 0.5rem"
+                    )
+                };
+                swatch.set_attribute("style", &css)?;
+                swatch.set_attribute("aria-hidden", "true")?;
+                item.append_child(&swatch)?;
+            }
+            let text = element(&document, "span", "label")?;
+            text.set_text_content(Some(&e.label));
+            item.append_child(&text)?;
+            self.legend.append_child(&item)?;
+        }
+        self.legend
+            .toggle_attribute_with_force("hidden", entries.is_empty())?;
+        Ok(())
+    }
+
+    /// Whether it is zoomed, in time or by a box.
+    pub fn is_zoomed(&self) -> bool {
+        self.nav.zoom_x.is_some() || self.panels.iter().any(|p| p.zoom_y.is_some())
+    }
+
+    /// The tools' states: log and window pressed or not, reset enabled when zoomed.
+    fn show_tools(&self) -> Result<(), JsValue> {
+        let zoomed = self.is_zoomed();
+        let list = self.tools.query_selector_all("[data-plot-action]")?;
+        for i in 0..list.length() {
+            let Some(b) = list.item(i).and_then(|n| n.dyn_into::<Element>().ok()) else {
+                continue;
+            };
+            match b.get_attribute("data-plot-action").as_deref() {
+                Some("log") => {
+                    b.set_attribute("aria-pressed", if self.log { "true" } else { "false" })?
+                }
+                Some("recent") => {
+                    b.set_attribute("aria-pressed", if self.recent { "true" } else { "false" })?
+                }
+                Some("reset") => b
+                    .toggle_attribute_with_force("disabled", !zoomed)
+                    .map(|_| ())?,
+                _ => {}
+            }
+        }
+        Ok(())
     }
 }

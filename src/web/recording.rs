@@ -3,7 +3,7 @@
 //! chart style of a run.
 
 use crate::analysis::crossings::zero_crossings_with_velocity;
-use crate::charts::{reduce_xy, SeriesStyle};
+use crate::charts::{reduce_xy, Figure, SeriesStyle};
 use crate::trace::Column;
 
 use super::runner::View;
@@ -45,6 +45,13 @@ pub fn run_style(i: usize, run: &Run) -> SeriesStyle {
         SeriesStyle::solid(i)
     };
     style.with_width(1.6)
+}
+
+/// Marks the series of `fig` made from curves in the order of `owners` as showing those runs.
+pub fn tag(fig: &mut Figure, owners: &[usize]) {
+    for (s, &id) in fig.series.iter_mut().zip(owners) {
+        s.run = Some(id);
+    }
 }
 
 /// Rows a readout looks back over: enough for several periods once the trace has thinned

@@ -10,12 +10,15 @@ use web_sys::{Element, HtmlCanvasElement, HtmlElement};
 use crate::charts::{Theme, THEMES};
 use crate::error::SpringsError;
 
-use super::chapter::Chapter;
+use super::chapter::{Chapter, PlotKind};
 use super::display_units::UnitSystem;
-use super::plots::PlotView;
+use super::layout_bar::{layout_bar, show_layout};
+use super::plot_figure::PanelAsk;
+use super::plots::{PlotView, Stale};
 use super::readout::{readouts, Readout, Readouts};
 use super::runner::Runner;
 use super::scene::Scene;
+use super::selection::{Layout, Selection};
 use super::settings::Settings;
 
 /// Readouts refresh at most this often while playing (ms).
@@ -32,14 +35,18 @@ fn js_error(e: SpringsError) -> JsValue {
 #[wasm_bindgen]
 pub struct Widget {
     settings: Settings,
-    runner: Runner,
+    pub(super) runner: Runner,
     root: HtmlElement,
     scene: Scene,
-    plots: Vec<PlotView>,
+    pub(super) plots: Vec<PlotView>,
     /// How the canvases look.
-    theme: Theme,
+    pub(super) theme: Theme,
+    /// The runs the plots show and how (the one copy every legend and panel is drawn from).
+    pub(super) selection: Selection,
+    /// The switch between panels and overlaid runs.
+    pub(super) layout_bar: Element,
     /// Something changed that the canvases do not show yet.
-    dirty: bool,
+    pub(super) dirty: bool,
     last_readout_ms: f64,
     shown: Readouts,
 }
@@ -60,11 +67,16 @@ impl Widget {
         let runner = Runner::new(settings.runs(), settings.steps).map_err(js_error)?;
         let scene = Scene::new(find(&root, "canvas.scene")?.dyn_into::<HtmlCanvasElement>()?)?;
         let container = find(&root, ".plots")?;
+        let layout_bar = layout_bar(&container)?;
         let plots = chapter
             .plots()
             .iter()
-            .map(|&kind| PlotView::create(&container, kind))
+            .enumerate()
+            .map(|(i, &kind)| PlotView::create(&container, kind, i))
             .collect::<Result<Vec<_>, _>>()?;
+        let count = runner.runs().len();
+        let selection = Selection::new(count, Layout::default_for(settings.preset, count));
+        show_layout(&layout_bar, &selection)?;
         let widget = Widget {
             settings,
             runner,
@@ -72,6 +84,8 @@ impl Widget {
             scene,
             plots,
             theme: Theme::light(),
+            selection,
+            layout_bar,
             dirty: true,
             last_readout_ms: f64::NEG_INFINITY,
             shown: Readouts::default(),
@@ -85,6 +99,17 @@ impl Widget {
         let moved = self.runner.frame(now_ms, self.settings.speed);
         let resized = self.scene.fit() | self.plots.iter_mut().fold(false, |r, p| p.fit() | r);
         if !(moved || resized || self.dirty) {
+            // Only what the reader did on a plot (crosshair, zoom): redraw those plots.
+            let view = self.runner.view();
+            for plot in self.plots.iter_mut().filter(|p| p.stale() != Stale::No) {
+                plot.refresh(
+                    self.runner.runs(),
+                    &view,
+                    &self.selection,
+                    now_ms,
+                    &self.theme,
+                )?;
+            }
             return Ok(());
         }
         // Paused, or something changed: draw everything now. Playing: every plot of the
@@ -103,7 +128,21 @@ impl Widget {
             .draw(self.runner.runs(), view.tau, &self.theme, &units)?;
         for (i, plot) in self.plots.iter_mut().enumerate() {
             if all || !plot.is_history() || stalest == Some(i) {
-                plot.draw(self.runner.runs(), &view, now_ms, &self.theme)?;
+                plot.draw(
+                    self.runner.runs(),
+                    &view,
+                    &self.selection,
+                    now_ms,
+                    &self.theme,
+                )?;
+            } else {
+                plot.refresh(
+                    self.runner.runs(),
+                    &view,
+                    &self.selection,
+                    now_ms,
+                    &self.theme,
+                )?;
             }
         }
         if all || now_ms - self.last_readout_ms >= READOUT_MS {
@@ -276,8 +315,18 @@ impl Widget {
     }
 
     /// The plots' kinds in page order, for export (`export.rs`).
-    pub(super) fn export_plot_kinds(&self) -> &'static [super::chapter::PlotKind] {
+    pub(super) fn export_plot_kinds(&self) -> &'static [PlotKind] {
         self.settings.chapter.plots()
+    }
+
+    /// Plot `plot`'s kind and what each of its panels is asked to show, for export.
+    pub(super) fn export_plot(&self, plot: usize) -> Option<(PlotKind, Vec<PanelAsk>)> {
+        self.plots.get(plot).map(|p| (p.kind(), p.asks()))
+    }
+
+    /// The runs shown and how, for export.
+    pub(super) fn export_selection(&self) -> &Selection {
+        &self.selection
     }
 
     /// Replaces the runs with fresh ones for `settings`; on error nothing changes.
@@ -287,6 +336,15 @@ impl Widget {
             runner.scrub(0.0); // while playing, a new figure plays from its start
         }
         runner.set_playing(self.runner.playing());
+        // The same runs (a new time step, say) keep what is shown; a new preset or set of runs
+        // starts from its own default layout with every run shown.
+        let count = runner.runs().len();
+        let same_runs = settings.preset.map(|p| p.id) == self.settings.preset.map(|p| p.id)
+            && count == self.selection.runs();
+        if !same_runs {
+            self.selection = Selection::new(count, Layout::default_for(settings.preset, count));
+            let _ = show_layout(&self.layout_bar, &self.selection);
+        }
         self.runner = runner;
         self.settings = settings;
         for plot in &mut self.plots {

@@ -1,0 +1,209 @@
+//! The spacetime diagram of a two-mass run: by default the whole recorded run up to the
+//! cursor, with x scaled to the motion so that the world lines fill the plot however long the
+//! run is against the masses' separation; or (`recent`) only the last few periods, in pages
+//! that move on by half a page so the axes change rarely. The light signals that carry the
+//! spring's pull to each mass at the cursor (from the other mass at its retarded time) are
+//! drawn bold, with their emission events marked; the recent view adds earlier signals, thin.
+
+use crate::analysis::reference::reference_period;
+use crate::charts::{
+    self, light_signals, reduce_xy, Figure, LightSignal, Marker, Series, SeriesStyle,
+};
+use crate::trace::Column;
+
+use super::recording::upto;
+use super::selection::Pick;
+
+/// Reference periods the recent view shows.
+pub const RECENT_PERIODS: f64 = 3.0;
+
+/// Rows each world line is reduced to (min and max kept per row of time): more than any plot
+/// is tall in device pixels.
+const WORLD_ROWS: u32 = 1024;
+
+/// Thin signals the recent view draws across its window.
+const RECENT_SIGNALS: usize = 12;
+
+/// The window of the recent view at cursor `tau`: `width` of time in pages that move on by
+/// half a page.
+fn recent_window(tau: f64, width: f64) -> (f64, f64) {
+    let half = width / 2.0;
+    let lo = (((tau / half).floor() - 1.0) * half).max(0.0);
+    (lo, lo + width)
+}
+
+/// World line `x` over time `t` reduced along time, as (x, τ) points.
+fn world_line(t: &[f64], x: &[f64]) -> Vec<(f64, f64)> {
+    let span = match (t.first(), t.last()) {
+        (Some(&a), Some(&b)) if b > a => (a, b),
+        _ => return x.iter().copied().zip(t.iter().copied()).collect(),
+    };
+    reduce_xy(t, x, span, WORLD_ROWS)
+        .into_iter()
+        .map(|(t, x)| (x, t))
+        .collect()
+}
+
+/// The signals the test mass receives at the last of the rows `t` (it is at `x_test`, the
+/// source's retarded time is `r`): one, or none when it cannot be placed.
+fn received_now(t: &[f64], x_test: &[f64], r: &[f64], x_source: &[f64]) -> Vec<LightSignal> {
+    let last = t.len().saturating_sub(1);
+    let every = last.max(1); // rows 0 and `last`
+    light_signals(t, x_test, r, x_source, every)
+        .into_iter()
+        .filter(|s| t.get(last) == Some(&s.test.1))
+        .collect()
+}
+
+/// The spacetime diagram of the first run picked, up to the cursor `tau`.
+pub fn spacetime(runs: &[Pick], tau: f64, recent: bool) -> Figure {
+    let Some(p) = runs.first() else {
+        return Figure::default();
+    };
+    let run = p.run;
+    let col = |c: Column| upto(run, tau, c);
+    let (t, x1, x2) = (col(Column::Tau), col(Column::X1), col(Column::X2));
+    let extent = x1
+        .iter()
+        .chain(x2)
+        .filter(|x| x.is_finite())
+        .fold(1e-9_f64, |m, x| m.max(x.abs()));
+    let params = run.params();
+    let period = reference_period(params, params.a.abs()).0;
+    let window = (RECENT_PERIODS * period).max(1e-6);
+    let range = recent.then(|| recent_window(tau, window));
+    let start = range.map_or(0, |(lo, _)| t.partition_point(|&s| s < lo));
+    // A signal received in the window left its source at most 2·extent earlier (the masses are
+    // never further apart): the rows from there on are all the signals need.
+    let first = t[start..].first().copied().unwrap_or(0.0);
+    let from = t.partition_point(|&s| s < first - 2.2 * extent);
+    let (ts, r1, r2) = (
+        &t[from..],
+        &col(Column::R1)[from..],
+        &col(Column::R2)[from..],
+    );
+    let (s1, s2) = (&x1[from..], &x2[from..]);
+    let mut now = received_now(ts, s1, r1, s2);
+    now.extend(received_now(ts, s2, r2, s1));
+    let mut thin = Vec::new();
+    if recent {
+        let every = ((t.len() - start) / RECENT_SIGNALS).max(1);
+        thin = light_signals(ts, s1, r1, s2, every);
+        thin.extend(light_signals(ts, s2, r2, s1, every));
+        thin.retain(|s| s.test.1 >= first);
+    }
+    let (w1, w2) = (
+        world_line(&t[start..], &x1[start..]),
+        world_line(&t[start..], &x2[start..]),
+    );
+    let mut fig = charts::spacetime(w1, Some(w2), &thin, &now);
+    fig.series[0].style.colour = p.colour;
+    fig.series[1].style.colour = p.colour + 1;
+    // The two masses now, at the top of their world lines.
+    if let (Some(&now_t), Some(&a), Some(&b)) = (t.last(), x1.last(), x2.last()) {
+        for (x, colour) in [(a, p.colour), (b, p.colour + 1)] {
+            let style = SeriesStyle::markers(colour, Marker::Circle);
+            fig.series.push(Series::new("", vec![(x, now_t)], style));
+        }
+    }
+    for s in &mut fig.series {
+        s.run = Some(p.id);
+    }
+    if let Some((lo, hi)) = range {
+        fig = fig.with_y_range(lo, hi);
+    }
+    fig
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::web::chapter::Chapter;
+    use crate::web::runner::Runner;
+    use crate::web::selection::all;
+    use crate::web::settings::Settings;
+
+    fn delayed_run(steps: u64) -> Runner {
+        let mut r = Runner::new(Settings::new(Chapter::Delayed).runs(), 0).expect("runs");
+        r.advance_live(steps);
+        r
+    }
+
+    #[test]
+    fn the_whole_run_is_shown_and_its_world_lines_fill_the_x_range() {
+        let r = delayed_run(20_000); // τ = 100 at dt = 0.005, a = 0.05
+        let tau = r.view_tau();
+        let fig = spacetime(&all(r.runs()), tau, false);
+        let mass1 = &fig.series[0].points;
+        let (lo_t, hi_t) = mass1
+            .iter()
+            .fold((f64::MAX, f64::MIN), |(a, b), p| (a.min(p.1), b.max(p.1)));
+        assert!(
+            lo_t == 0.0 && (hi_t - tau).abs() < 1e-9,
+            "from release to the cursor: {lo_t}..{hi_t}"
+        );
+        assert!(
+            mass1.len() <= 4 * WORLD_ROWS as usize + 8,
+            "reduced: {}",
+            mass1.len()
+        );
+        assert!(fig.x_range.is_none() && fig.y_range.is_none() && !fig.equal_aspect);
+        // The axes fit the motion: the widest excursion is the x range's scale.
+        let widest = mass1.iter().fold(0.0_f64, |m, p| m.max(p.0.abs()));
+        let x1 = r.runs()[0].trace().column(Column::X1);
+        let true_widest = x1.iter().fold(0.0_f64, |m, x| m.max(x.abs()));
+        assert_eq!(widest, true_widest, "the reduction keeps the extremes");
+    }
+
+    #[test]
+    fn the_signals_at_the_cursor_leave_the_other_mass_at_its_retarded_time() {
+        let r = delayed_run(4_000);
+        let run = &r.runs()[0];
+        let tau = r.view_tau();
+        let fig = spacetime(&all(r.runs()), tau, false);
+        let now = fig
+            .series
+            .iter()
+            .find(|s| s.label == "light signals now")
+            .expect("signals");
+        let segments: Vec<&[(f64, f64)]> = now
+            .points
+            .split(|p| p.0.is_nan())
+            .filter(|s| !s.is_empty())
+            .collect();
+        assert_eq!(segments.len(), 2, "one to each mass");
+        let row = run.trace().len() - 1;
+        let (x1, x2) = (run.column(Column::X1)[row], run.column(Column::X2)[row]);
+        let (r1, r2) = (run.column(Column::R1)[row], run.column(Column::R2)[row]);
+        assert_eq!(segments[0][1], (x1, tau), "received by mass 1 now");
+        assert!((segments[0][0].1 - r1).abs() < 1e-12, "sent at r₁");
+        assert_eq!(segments[1][1], (x2, tau));
+        assert!((segments[1][0].1 - r2).abs() < 1e-12);
+        for seg in &segments {
+            // Light: the distance covered equals the time taken (c = 1).
+            let (dx, dt) = (seg[1].0 - seg[0].0, seg[1].1 - seg[0].1);
+            assert!((dx.abs() - dt).abs() < 1e-6, "{dx} {dt}");
+        }
+    }
+
+    #[test]
+    fn the_recent_view_shows_a_few_periods_in_pages() {
+        let r = delayed_run(20_000);
+        let tau = r.view_tau();
+        let fig = spacetime(&all(r.runs()), tau, true);
+        let (lo, hi) = fig.y_range.expect("a window");
+        let period = crate::analysis::exact::COUPLED_FREQUENCY.recip();
+        assert!(
+            (hi - lo - RECENT_PERIODS * period).abs() < 1e-9,
+            "{lo} {hi}"
+        );
+        assert!(lo < tau && tau <= hi);
+        assert!(fig.series[0].points.iter().all(|p| p.1 >= lo - 0.01));
+        assert!(
+            fig.series
+                .iter()
+                .any(|s| s.label.is_empty() && s.style.line && s.points.len() > 6),
+            "earlier signals, thin"
+        );
+    }
+}
