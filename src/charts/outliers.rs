@@ -7,7 +7,7 @@
 //! reference laws) always count for the fit.
 
 use super::figure::{Figure, Marker, Series, SeriesStyle};
-use super::range::{data_bounds, AxisRange};
+use super::range::AxisRange;
 
 /// How many times the largest range of the other runs a run's range may be before it is
 /// drawn clipped instead of setting the scale.
@@ -56,17 +56,19 @@ pub fn outlier_run(fig: &Figure, x_window: Option<AxisRange>) -> Option<usize> {
 /// The y bounds of the figure's data in `x_window` and its reference lines, leaving out the
 /// series of run `run`: what the y axis is fitted to while that run is clipped.
 pub fn bounds_without(fig: &Figure, x_window: Option<AxisRange>, run: usize) -> Option<AxisRange> {
-    let rest = Figure {
-        series: fig
-            .series
-            .iter()
-            .filter(|s| s.run != Some(run))
-            .cloned()
-            .collect(),
-        vlines: Vec::new(),
-        ..fig.clone()
-    };
-    data_bounds(&rest, x_window).1
+    let inside = |x: f64| x_window.is_none_or(|(lo, hi)| x >= lo && x <= hi);
+    let data = fig
+        .series
+        .iter()
+        .filter(|s| s.run != Some(run))
+        .flat_map(|s| s.points.iter())
+        .filter(|(x, y)| x.is_finite() && y.is_finite() && inside(*x))
+        .map(|p| p.1);
+    let lines = fig.hlines.iter().map(|l| l.0).filter(|y| y.is_finite());
+    data.chain(lines).fold(None, |b, y| match b {
+        None => Some((y, y)),
+        Some((lo, hi)) => Some((lo.min(y), hi.max(y))),
+    })
 }
 
 /// Where the polyline `points` leaves the band `y0..y1` going outwards: (x, edge) with
@@ -186,7 +188,7 @@ mod tests {
             (lo + 0.01).abs() < 1e-4 && (hi - 0.02).abs() < 1e-12,
             "{lo} {hi}"
         );
-        let (lo, _) = data_bounds(&fig, None).1.expect("all");
+        let (lo, _) = crate::charts::data_bounds(&fig, None).1.expect("all");
         assert!((lo + 0.5).abs() < 1e-3);
     }
 

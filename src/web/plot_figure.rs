@@ -39,11 +39,15 @@ pub struct PanelFigure {
 impl PanelFigure {
     /// The y bounds the axis is fitted to: the data in the x range without the clipped run.
     pub fn fit_bounds(&self) -> Option<AxisRange> {
-        let fig = &self.fig;
-        match self.clipped {
-            Some(run) => bounds_without(fig, fig.x_range, run),
-            None => crate::charts::data_bounds(fig, fig.x_range).1,
-        }
+        fit_bounds(&self.fig, self.clipped)
+    }
+}
+
+/// The y bounds of `fig`'s data in its x range, without run `clipped` (if any).
+pub fn fit_bounds(fig: &Figure, clipped: Option<usize>) -> Option<AxisRange> {
+    match clipped {
+        Some(run) => bounds_without(fig, fig.x_range, run),
+        None => crate::charts::data_bounds(fig, fig.x_range).1,
     }
 }
 

@@ -13,7 +13,7 @@ use crate::charts::{
     ChartError, Figure, Frame, GrowingRange, LiveRanges, PlotMapping, Theme, CLIPPED_NOTE,
 };
 
-use super::plot_figure::{readout_number, PanelFigure};
+use super::plot_figure::{fit_bounds, readout_number, PanelFigure};
 use super::surface::Surface;
 
 /// What is drawn over a panel's series: the crosshair's time and a box being dragged (CSS px
@@ -165,11 +165,7 @@ impl PanelView {
             fig.soft_ranges.0 = true;
         }
         if fig.y_range.is_none() {
-            let pf = PanelFigure {
-                fig: fig.clone(),
-                clipped,
-            };
-            grow(&mut self.ranges.y, pf.fit_bounds());
+            grow(&mut self.ranges.y, fit_bounds(fig, clipped));
             fig.y_range = self.ranges.y.range();
             fig.soft_ranges.1 = true;
         }
