@@ -24,6 +24,31 @@ const WORLD_ROWS: u32 = 1024;
 /// Thin signals the recent view draws across its window.
 const RECENT_SIGNALS: usize = 12;
 
+/// The steps a half-width takes (times a power of ten): each at most 1.25 times the last, so
+/// the world lines always fill at least four fifths of the plot's width, and a growing swing
+/// changes the axes (text, which costs) only at these steps.
+const HALF_WIDTHS: [f64; 14] = [
+    1.0, 1.2, 1.4, 1.6, 2.0, 2.5, 3.0, 3.5, 4.0, 5.0, 6.0, 7.0, 8.0, 10.0,
+];
+
+/// The smallest half-width of [`HALF_WIDTHS`] at or above `v` (> 0).
+fn half_width(v: f64) -> f64 {
+    // Divided by a positive power of ten below 1, so 3 / 10 is the double nearest 0.3.
+    let k = v.log10().floor() as i32;
+    let scale = |m: f64| {
+        if k >= 0 {
+            m * 10f64.powi(k)
+        } else {
+            m / 10f64.powi(-k)
+        }
+    };
+    HALF_WIDTHS
+        .iter()
+        .map(|&m| scale(m))
+        .find(|&h| h >= v)
+        .unwrap_or(scale(10.0)) // not reached: the steps end at ten times the decade
+}
+
 /// The window of the recent view at cursor `tau`: `width` of time in pages that move on by
 /// half a page.
 fn recent_window(tau: f64, width: f64) -> (f64, f64) {
@@ -63,16 +88,16 @@ pub fn spacetime(runs: &[Pick], tau: f64, recent: bool) -> Figure {
     let run = p.run;
     let col = |c: Column| upto(run, tau, c);
     let (t, x1, x2) = (col(Column::Tau), col(Column::X1), col(Column::X2));
-    let extent = x1
-        .iter()
-        .chain(x2)
-        .filter(|x| x.is_finite())
-        .fold(1e-9_f64, |m, x| m.max(x.abs()));
     let params = run.params();
     let period = reference_period(params, params.a.abs()).0;
     let window = (RECENT_PERIODS * period).max(1e-6);
     let range = recent.then(|| recent_window(tau, window));
     let start = range.map_or(0, |(lo, _)| t.partition_point(|&s| s < lo));
+    let extent = x1[start..]
+        .iter()
+        .chain(&x2[start..])
+        .filter(|x| x.is_finite())
+        .fold(1e-9_f64, |m, x| m.max(x.abs()));
     // A signal received in the window left its source at most 2·extent earlier (the masses are
     // never further apart): the rows from there on are all the signals need.
     let first = t[start..].first().copied().unwrap_or(0.0);
@@ -112,7 +137,9 @@ pub fn spacetime(runs: &[Pick], tau: f64, recent: bool) -> Figure {
     if let Some((lo, hi)) = range {
         fig = fig.with_y_range(lo, hi);
     }
-    fig
+    // x scaled to the motion shown, about the equilibrium.
+    let h = half_width(1.05 * extent);
+    fig.with_x_range(-h, h)
 }
 
 #[cfg(test)]
@@ -147,12 +174,21 @@ mod tests {
             "reduced: {}",
             mass1.len()
         );
-        assert!(fig.x_range.is_none() && fig.y_range.is_none() && !fig.equal_aspect);
-        // The axes fit the motion: the widest excursion is the x range's scale.
+        assert!(
+            fig.y_range.is_none() && !fig.equal_aspect,
+            "time: fitted as the run grows"
+        );
         let widest = mass1.iter().fold(0.0_f64, |m, p| m.max(p.0.abs()));
         let x1 = r.runs()[0].trace().column(Column::X1);
         let true_widest = x1.iter().fold(0.0_f64, |m, x| m.max(x.abs()));
         assert_eq!(widest, true_widest, "the reduction keeps the extremes");
+        // x fits the motion: the widest swing fills four fifths of the half-width or more.
+        let (lo, hi) = fig.x_range.expect("x fitted to the motion");
+        assert_eq!(lo, -hi);
+        assert!(
+            widest <= hi && widest >= 0.8 * hi / 1.05,
+            "{widest} in ±{hi}"
+        );
     }
 
     #[test]
@@ -183,6 +219,20 @@ mod tests {
             // Light: the distance covered equals the time taken (c = 1).
             let (dx, dt) = (seg[1].0 - seg[0].0, seg[1].1 - seg[0].1);
             assert!((dx.abs() - dt).abs() < 1e-6, "{dx} {dt}");
+        }
+    }
+
+    #[test]
+    fn half_widths_step_by_at_most_a_quarter() {
+        assert_eq!(half_width(0.29), 0.3);
+        assert_eq!(half_width(0.3), 0.3);
+        assert_eq!(half_width(0.031), 0.035);
+        assert_eq!(half_width(1.7e6), 2e6);
+        assert_eq!(half_width(9.0), 10.0);
+        for k in 1..200 {
+            let v = 1e-4 * 1.07f64.powi(k);
+            let h = half_width(v);
+            assert!(h >= v && h <= 1.25 * v * (1.0 + 1e-12), "{v} -> {h}");
         }
     }
 
