@@ -9,8 +9,9 @@ use wasm_bindgen::{JsCast, JsValue};
 use web_sys::{Document, Element, HtmlCanvasElement, HtmlElement};
 
 use crate::charts::{
-    crosshair_values, data_bounds, draw_axes, draw_series, labels_json, mark_clipped, AxisRange,
-    ChartError, Figure, Frame, GrowingRange, LiveRanges, PlotMapping, Theme, CLIPPED_NOTE,
+    crosshair_values, css, data_bounds, draw_axes, draw_series, labels_json, mark_clipped,
+    AxisRange, ChartError, Figure, Frame, GrowingRange, LiveRanges, PlotMapping, Theme,
+    CLIPPED_NOTE,
 };
 
 use super::plot_figure::{fit_bounds, readout_number, PanelFigure};
@@ -182,7 +183,7 @@ impl PanelView {
             surface.ctx.clear_rect(0.0, 0.0, f64::from(w), f64::from(h));
         }
         self.axes.use_css_pixels()?;
-        self.axes.ctx.set_fill_style_str(&hex(theme.text));
+        self.axes.ctx.set_fill_style_str(&css(theme.text));
         self.axes.ctx.set_font("13px sans-serif");
         self.axes
             .ctx
@@ -271,7 +272,7 @@ impl PanelView {
         self.series.use_css_pixels()?;
         let ctx = &self.series.ctx;
         let (px, _) = m.to_px(t, m.y.0);
-        ctx.set_stroke_style_str(&hex(theme.reference));
+        ctx.set_stroke_style_str(&css(theme.reference));
         ctx.set_line_width(1.0);
         ctx.begin_path();
         ctx.move_to(px, m.rect.1);
@@ -281,7 +282,7 @@ impl PanelView {
         for v in crosshair_values(fig, t) {
             if v.y >= m.y.0 && v.y <= m.y.1 {
                 let (_, py) = m.to_px(t, v.y);
-                ctx.set_fill_style_str(&hex(theme.colour(v.colour)));
+                ctx.set_fill_style_str(&css(theme.colour(v.colour)));
                 ctx.begin_path();
                 ctx.arc(px, py, 3.5, 0.0, std::f64::consts::TAU)?;
                 ctx.fill();
@@ -316,14 +317,9 @@ impl PanelView {
         let (l, t, w, h) = (x0.min(x1), y0.min(y1), (x1 - x0).abs(), (y1 - y0).abs());
         ctx.set_fill_style_str("rgba(0, 90, 140, 0.12)");
         ctx.fill_rect(l, t, w, h);
-        ctx.set_stroke_style_str(&hex(theme.axis));
+        ctx.set_stroke_style_str(&css(theme.axis));
         ctx.set_line_width(1.0);
         ctx.stroke_rect(l, t, w, h);
         Ok(())
     }
-}
-
-/// A colour as CSS hex.
-pub fn hex(c: plotters::style::RGBColor) -> String {
-    format!("#{:02x}{:02x}{:02x}", c.0, c.1, c.2)
 }

@@ -7,14 +7,14 @@
 use wasm_bindgen::{JsCast, JsValue};
 use web_sys::{Document, Element};
 
-use crate::charts::{AxisRange, Figure, Theme, ZoomLimits};
+use crate::charts::{css, AxisRange, Figure, Theme, ZoomLimits};
 use crate::experiment::Run;
 
 use super::chapter::PlotKind;
 use super::figures::{caption, is_history, Options};
 use super::plot_figure::{legend, panel_figure, LegendEntry, PanelAsk};
 use super::plot_nav::PlotNav;
-use super::plot_panel::{hex, Overlay, PanelView};
+use super::plot_panel::{Overlay, PanelView};
 use super::runner::View;
 use super::selection::Selection;
 
@@ -336,50 +336,41 @@ impl PlotView {
         }
     }
 
-    /// The legend's entries as buttons (runs) and keys, rebuilt only when they change.
+    /// The legend's entries as buttons (runs) and keys. Rebuilt only when the entries are
+    /// other ones; when only their state changed (a run hidden, a label) the elements are
+    /// updated in place, so a legend button keeps the keyboard focus it was pressed with.
     fn show_legend(&mut self, entries: &[LegendEntry], theme: &Theme) -> Result<(), JsValue> {
         let key = format!("{entries:?}");
         if key == self.legend_key {
             return Ok(());
         }
         self.legend_key = key;
+        let list = self.legend.query_selector_all(":scope > *")?;
+        let items: Vec<Element> = (0..list.length())
+            .filter_map(|i| list.item(i).and_then(|n| n.dyn_into::<Element>().ok()))
+            .collect();
+        let same_shape = items.len() == entries.len()
+            && items
+                .iter()
+                .zip(entries)
+                .all(|(el, e)| el.get_attribute("data-run") == e.run.map(|r| r.to_string()));
+        if !same_shape {
+            self.legend.set_inner_html("");
+        }
         let document = self
             .legend
             .owner_document()
             .ok_or_else(|| JsValue::from_str("the legend is not in a document"))?;
-        self.legend.set_inner_html("");
-        for e in entries {
-            let item = match e.run {
-                Some(id) => {
-                    let b = element(&document, "button", "legend-run")?;
-                    b.set_attribute("type", "button")?;
-                    b.set_attribute("data-run", &id.to_string())?;
-                    b.set_attribute("aria-pressed", if e.shown { "true" } else { "false" })?;
-                    let verb = if e.shown { "Hide" } else { "Show" };
-                    b.set_attribute("title", &format!("{verb} this run in every plot"))?;
-                    b
+        for (i, e) in entries.iter().enumerate() {
+            let item = match items.get(i).filter(|_| same_shape) {
+                Some(item) => item.clone(),
+                None => {
+                    let item = legend_item(&document, e)?;
+                    self.legend.append_child(&item)?;
+                    item
                 }
-                None => element(&document, "span", "legend-key")?,
             };
-            if let Some(style) = e.style {
-                let swatch = element(&document, "span", "swatch")?;
-                let colour = hex(theme.colour(style.colour));
-                let css = if style.line {
-                    let kind = if style.dashed { "dashed" } else { "solid" };
-                    format!("border-top: {:.1}px {kind} {colour}", style.width.max(1.5))
-                } else {
-                    format!(
-                        "background: {colour}; border-radius: 50%; height: 0.5rem; width: 0.5rem"
-                    )
-                };
-                swatch.set_attribute("style", &css)?;
-                swatch.set_attribute("aria-hidden", "true")?;
-                item.append_child(&swatch)?;
-            }
-            let text = element(&document, "span", "label")?;
-            text.set_text_content(Some(&e.label));
-            item.append_child(&text)?;
-            self.legend.append_child(&item)?;
+            show_entry(&item, e, theme)?;
         }
         self.legend
             .toggle_attribute_with_force("hidden", entries.is_empty())?;
@@ -414,4 +405,54 @@ impl PlotView {
         }
         Ok(())
     }
+}
+
+/// A legend entry's element: a button for a run, a key for anything else, with a swatch and a
+/// label (filled in by [`show_entry`]).
+fn legend_item(document: &Document, e: &LegendEntry) -> Result<Element, JsValue> {
+    let item = match e.run {
+        Some(id) => {
+            let b = element(document, "button", "legend-run")?;
+            b.set_attribute("type", "button")?;
+            b.set_attribute("data-run", &id.to_string())?;
+            b
+        }
+        None => element(document, "span", "legend-key")?,
+    };
+    let swatch = element(document, "span", "swatch")?;
+    swatch.set_attribute("aria-hidden", "true")?;
+    item.append_child(&swatch)?;
+    let label = element(document, "span", "label")?;
+    item.append_child(&label)?;
+    Ok(item)
+}
+
+/// Shows entry `e` on its element: pressed or not, its label, its sample's style.
+fn show_entry(item: &Element, e: &LegendEntry, theme: &Theme) -> Result<(), JsValue> {
+    if e.run.is_some() {
+        item.set_attribute("aria-pressed", if e.shown { "true" } else { "false" })?;
+        let verb = if e.shown { "Hide" } else { "Show" };
+        item.set_attribute("title", &format!("{verb} this run in every plot"))?;
+    }
+    if let Some(label) = item.query_selector(".label")? {
+        label.set_text_content(Some(&e.label));
+    }
+    if let Some(swatch) = item.query_selector(".swatch")? {
+        let css = e.style.map_or_else(
+            || "display: none".to_string(),
+            |style| {
+                let colour = css(theme.colour(style.colour));
+                if style.line {
+                    let kind = if style.dashed { "dashed" } else { "solid" };
+                    format!("border-top: {:.1}px {kind} {colour}", style.width.max(1.5))
+                } else {
+                    format!(
+                        "background: {colour}; border-radius: 50%; height: 0.5rem; width: 0.5rem"
+                    )
+                }
+            },
+        );
+        swatch.set_attribute("style", &css)?;
+    }
+    Ok(())
 }
