@@ -2,6 +2,9 @@
 // a script that prints figures, not a test). It measures:
 //  1. per-frame script time of the busiest chapter (3: seven live plots, two runs) with every
 //     plot 800 CSS px wide and 10^6 steps recorded per run: median, p95, max over 300 frames;
+//     with everything the plots offer on (a crosshair on every time plot, the log scale on every
+//     plot that has one, a zoomed position plot); then figure 2.2 (three runs) in its panels,
+//     21 panels in all, playing through its recording with the same on;
 //  2. figure 2.2 recomputed (three runs of 35 000 steps) when a control changes, plus the
 //     first frame that shows it;
 //  3. the core's steps per second in wasm on the native benchmark's workloads;
@@ -25,34 +28,57 @@ const open = async (chapter) => {
 };
 
 try {
-  // 1. Busiest chapter, all plots at 800 px, 10^6 recorded steps per run.
+  // 1. Busiest chapter, all plots at 800 px, 10^6 recorded steps per run, every plot tool on;
+  //    then figure 2.2 in panels.
+  const frameTimes = async (page, { chapter, preset, recorded }) => page.evaluate(async ({ chapter, preset, recorded, frames }) => {
+    const w = window.relativisticSprings.widget(chapter);
+    w.set_playing(false);
+    if (preset) w.load_preset(preset);
+    const start = performance.now();
+    for (let done = 0; done < recorded; done += 50_000) w.advance(50_000);
+    const advanceMs = performance.now() - start;
+    const widths = [...document.querySelectorAll(`[data-chapter="${chapter}"] .plots canvas.axes`)].map((c) => c.clientWidth);
+    w.frame(0); // draws every plot (and lays out the panels) once
+    // Everything on: the log scale where offered, a crosshair on every time plot (in the
+    // middle of its first panel), the position plot zoomed in by half.
+    const figures = [...document.querySelectorAll(`[data-chapter="${chapter}"] figure[data-plot-index]`)];
+    for (const f of figures) {
+      const plot = Number(f.dataset.plotIndex);
+      if (f.querySelector('[data-plot-action="log"]')) w.toggle_log(plot);
+      const layers = f.querySelector('.layers');
+      if (f.querySelector('[data-plot-action="reset"]')) w.plot_hover(plot, 0, layers.clientWidth / 2, layers.clientHeight / 2);
+    }
+    w.plot_zoom(0, 0, figures[0].querySelector('.layers').clientWidth / 2, 100, 0.5);
+    w.set_playing(true);
+    if (preset) w.scrub(0);
+    const panels = document.querySelectorAll(`[data-chapter="${chapter}"] .layers`).length;
+    const times = [];
+    let t = 0;
+    w.frame(t);
+    for (let i = 0; i < frames; i += 1) {
+      t += 1000 / 60;
+      const t0 = performance.now();
+      w.frame(t);
+      times.push(performance.now() - t0);
+    }
+    w.set_playing(false);
+    times.sort((a, b) => a - b);
+    const q = (p) => times[Math.min(times.length - 1, Math.floor(p * times.length))];
+    return { advanceMs, steps: w.head_steps(), runs: w.run_count(), panels, widths, p50: q(0.5), p95: q(0.95), max: times[times.length - 1] };
+  }, { chapter, preset, recorded, frames: FRAMES });
   {
     const { page, context } = await open(BUSY);
-    const result = await page.evaluate(async ({ recorded, frames, busy }) => {
-      const w = window.relativisticSprings.widget(busy);
-      w.set_playing(false);
-      const start = performance.now();
-      for (let done = 0; done < recorded; done += 50_000) w.advance(50_000);
-      const advanceMs = performance.now() - start;
-      const widths = [...document.querySelectorAll(`[data-chapter="${busy}"] .plots canvas.axes`)].map((c) => c.clientWidth);
-      w.set_playing(true);
-      const times = [];
-      let t = 0;
-      w.frame(t);
-      for (let i = 0; i < frames; i += 1) {
-        t += 1000 / 60;
-        const t0 = performance.now();
-        w.frame(t);
-        times.push(performance.now() - t0);
-      }
-      w.set_playing(false);
-      times.sort((a, b) => a - b);
-      const q = (p) => times[Math.min(times.length - 1, Math.floor(p * times.length))];
-      return { advanceMs, steps: w.head_steps(), runs: w.run_count(), widths, p50: q(0.5), p95: q(0.95), max: times[times.length - 1] };
-    }, { recorded: RECORDED, frames: FRAMES, busy: BUSY });
-    console.log(`chapter ${BUSY} (${result.runs} runs, plots ${[...new Set(result.widths)].join('/')} px wide, ${result.steps} steps recorded per run; recording took ${(result.advanceMs / 1000).toFixed(1)} s)`);
+    const result = await frameTimes(page, { chapter: BUSY, preset: null, recorded: RECORDED });
+    console.log(`chapter ${BUSY} (${result.runs} runs, ${result.panels} panels, plots ${[...new Set(result.widths)].join('/')} px wide, ${result.steps} steps recorded per run; recording took ${(result.advanceMs / 1000).toFixed(1)} s; crosshairs, log scales and a zoom on)`);
     console.log(`  per-frame script time over ${FRAMES} frames: median ${result.p50.toFixed(2)} ms, p95 ${result.p95.toFixed(2)} ms, max ${result.max.toFixed(2)} ms (target p95 < 8 ms)`);
     await page.screenshot({ path: `target/e2e/bench-chapter-${BUSY}.png`, fullPage: true });
+    await context.close();
+  }
+  {
+    const { page, context } = await open('2');
+    const result = await frameTimes(page, { chapter: '2', preset: 'fig2.2', recorded: 0 });
+    console.log(`figure 2.2 in panels (${result.runs} runs, ${result.panels} panels, ${result.steps} steps each, playing through the recording; crosshairs, log scales and a zoom on)`);
+    console.log(`  per-frame script time over ${FRAMES} frames: median ${result.p50.toFixed(2)} ms, p95 ${result.p95.toFixed(2)} ms, max ${result.max.toFixed(2)} ms (target p95 < 8 ms)`);
     await context.close();
   }
 
