@@ -21,7 +21,11 @@ const real = (problems) => problems.filter((p) => !p.includes('willReadFrequentl
 async function open(query, id, kind) {
   const { page, problems, context } = await openPage(site.browser, `${site.origin}/${query}`, { viewport: { width: 1366, height: 900 } });
   await waitReady(page);
-  await page.evaluate((id) => window.relativisticSprings.widget(id).set_playing(false), id);
+  await page.evaluate((id) => {
+    const w = window.relativisticSprings.widget(id);
+    w.set_playing(false);
+    w.scrub(1); // a preset's run is computed whole: show it to its end
+  }, id);
   await page.waitForSelector(`${plot(id, kind)} canvas.axes[data-x-range]`);
   return { page, problems, context };
 }
@@ -52,6 +56,7 @@ async function plotRect(page, id, kind, panel = 0) {
 async function at(page, id, kind, fx, fy, panel = 0) {
   const [l, t, w, h] = await plotRect(page, id, kind, panel);
   const box = await page.$eval(`${plot(id, kind)} .layers[data-panel="${panel}"]`, (e) => {
+    e.scrollIntoView({ block: 'center' }); // the mouse reaches only what is in the viewport
     const r = e.getBoundingClientRect();
     return [r.left, r.top];
   });
@@ -179,8 +184,8 @@ test('a click on a time plot moves the playback cursor there, and so do the keys
   assert.ok(Math.abs(clicked - expected) < 0.02 * (full[1] - full[0]), `τ readout ${clicked}, clicked at ${expected}`);
   const thumb = Number(await page.inputValue(`${W('1')} [data-action="scrub"]`));
   assert.ok(Math.abs(thumb / 1000 - clicked / end) < 0.01, `the scrub thumb follows: ${thumb}`);
-  // The crosshair shows each run's value there.
-  await page.mouse.move(p.x + 40, p.y);
+  // The crosshair shows each run's value there (before the cursor: nothing is drawn after it).
+  await page.mouse.move(p.x - 40, p.y);
   const readout = `${plot('1', 'velocity')} .crosshair`;
   await page.waitForSelector(`${readout}:not([hidden])`);
   const text = await page.textContent(readout);
@@ -198,16 +203,27 @@ test('a click on a time plot moves the playback cursor there, and so do the keys
 
 test('the spacetime diagram shows the whole run up to the cursor, or its last periods', async () => {
   const { page, problems, context } = await open('?chapter=2', '2', 'spacetime');
-  await page.evaluate(() => window.relativisticSprings.widget('2').advance(20000)); // τ = 100
-  await page.waitForFunction((s) => Number(document.querySelector(s).dataset.yRange.split(',')[1]) >= 100,
+  // τ = 40, before the a = 0.05 run passes light speed (near τ = 48.5) and runs away.
+  await page.evaluate(() => window.relativisticSprings.widget('2').advance(8000));
+  await page.waitForFunction((s) => Number(document.querySelector(s).dataset.yRange.split(',')[1]) >= 40,
     `${plot('2', 'spacetime')} canvas.axes`);
   const y = await range(page, '2', 'spacetime', 'y');
-  assert.ok(y[0] <= 0 && y[1] >= 100, `time from release to the cursor: ${y}`);
+  assert.ok(y[0] <= 0 && y[1] >= 40, `time from release to the cursor: ${y}`);
+  // x is scaled to the motion: the widest excursion of either mass (from the run's CSV) takes
+  // between four fifths and all of the half-width (a symmetric swing then fills the plot).
+  const csv = await page.evaluate(() => window.relativisticSprings.widget('2').export_csv(0));
+  const [header, ...rows] = csv.trim().split('\n');
+  const cols = header.split(',');
+  const widest = rows.reduce((m, row) => {
+    const v = row.split(',');
+    return Math.max(m, Math.abs(Number(v[cols.indexOf('x1')])), Math.abs(Number(v[cols.indexOf('x2')])));
+  }, 0);
   const x = await range(page, '2', 'spacetime', 'x');
-  assert.ok(x[1] - x[0] < 1, `x scaled to the motion (a = 0.05), not to the time: ${x}`);
+  const fill = widest / ((x[1] - x[0]) / 2);
+  assert.ok(fill >= 0.75 && fill <= 1, `x range ${x} for a widest swing of ${widest}`);
   await page.click(`${plot('2', 'spacetime')} [data-plot-action="recent"]`);
   const recent = await changed(page, () => range(page, '2', 'spacetime', 'y'), y, 'the time range');
-  assert.ok(recent[1] - recent[0] < 20 && recent[1] >= 100, `the last periods: ${recent}`);
+  assert.ok(recent[1] - recent[0] < 20 && recent[1] >= 40, `the last periods: ${recent}`);
   assert.deepEqual(real(problems), []);
   await context.close();
 });
