@@ -37,8 +37,13 @@ pub fn momentum_of_velocity(v: f64) -> f64 {
 /// One mass on a spring fixed to a wall at x = 0. State (x, p, s): position, momentum and the
 /// mass's own clock s (proper time for relativistic models, lab time for the classical one).
 pub trait OneMass {
-    /// dx/dtau as a function of the momentum.
+    /// dx/dtau as a function of the momentum, as a reader is shown it.
     fn velocity(&self, p: f64) -> f64;
+    /// dx/dtau as the steppers use it: [`OneMass::velocity`] unless a model says otherwise.
+    #[inline]
+    fn rate(&self, p: f64) -> f64 {
+        self.velocity(p)
+    }
     /// dp/dtau, the spring force (possibly scaled by a stiffness factor).
     fn force(&self, x: f64, p: f64) -> f64;
     /// ds/dtau, the rate of the mass's own clock.
@@ -55,7 +60,7 @@ pub trait OneMass {
     /// The derivative of the state (x, p, s).
     #[inline]
     fn derivs(&self, y: &[f64; 3], dy: &mut [f64; 3]) {
-        dy[0] = self.velocity(y[1]);
+        dy[0] = self.rate(y[1]);
         dy[1] = self.force(y[0], y[1]);
         dy[2] = self.clock_rate(y[1]);
     }

@@ -26,6 +26,14 @@ impl OneMass for Relativistic {
     fn velocity(&self, p: f64) -> f64 {
         velocity_of_momentum(p)
     }
+    /// p / gamma without the clamp below light speed that [`velocity_of_momentum`] applies for
+    /// a reader: the two differ only where p / gamma rounds to 1 (|p| above about 9.5e7),
+    /// where the position gains 1 instead of 1 - 2^-53 per unit tau, and the clamp in the
+    /// steppers' inner loop halved RK4's speed on this model (BENCHMARKS.md).
+    #[inline]
+    fn rate(&self, p: f64) -> f64 {
+        p / gamma_of_momentum(p)
+    }
     #[inline]
     fn force(&self, x: f64, p: f64) -> f64 {
         match self.stiffness {

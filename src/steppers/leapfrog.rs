@@ -19,7 +19,7 @@ impl<M: OneMass> OneMassStepper<M> for Leapfrog {
     fn step(&mut self, model: &M, y: &mut [f64; 3], h: f64) {
         let half = 0.5 * h;
         let p_half = model.half_kick(y[0], y[1], half);
-        y[0] += h * model.velocity(p_half);
+        y[0] += h * model.rate(p_half);
         y[1] = p_half + half * model.force(y[0], p_half);
         y[2] += h * model.clock_rate(p_half);
     }
