@@ -78,3 +78,33 @@ impl OneMass for Relativistic {
         q
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::models::MAX_SUBLIGHT_SPEED;
+
+    /// The steppers' rate is the reader's velocity wherever p / gamma is below 1 in f64, and
+    /// one ulp of 1 away from it (never more) where the clamp applies.
+    #[test]
+    fn rate_differs_from_velocity_only_where_the_speed_rounds_to_light_speed() {
+        let m = Relativistic {
+            stiffness: Stiffness::Plain,
+        };
+        let mut clamped = 0;
+        for k in -400..=400 {
+            let p = 10f64.powf(k as f64 / 40.0);
+            for p in [p, -p] {
+                let (rate, v) = (m.rate(p), m.velocity(p));
+                assert!(v.abs() <= MAX_SUBLIGHT_SPEED, "p = {p}: v = {v}");
+                if rate.abs() < 1.0 {
+                    assert_eq!(rate, v, "p = {p}");
+                } else {
+                    assert_eq!(rate.abs() - v.abs(), f64::EPSILON / 2.0, "p = {p}");
+                    clamped += 1;
+                }
+            }
+        }
+        assert!(clamped > 0, "the range reaches the clamp");
+    }
+}
