@@ -7,8 +7,9 @@
 //!
 //! The transform is rustfft's radix-4 algorithm, named directly rather than through
 //! `FftPlanner`: the planner can be asked for any length, so it carries every algorithm and
-//! butterfly rustfft has into the page's wasm (measured below), while the padded length here is
-//! always a power of two, which is what the planner would hand to radix-4 anyway.
+//! butterfly rustfft has into the page's wasm (about 61 KB gzipped, measured with `make dist`),
+//! while the padded length here is always a power of two, which is what the planner would
+//! hand to radix-4 anyway.
 //!
 //! Accuracy of [`Spectrum::peak`] on a pure sinusoid, measured over many frequencies,
 //! phases and sampling rates: the interpolation bias is at most 8e-4 of a bin (with the
