@@ -137,7 +137,7 @@ fn wheel_pinch_pan_and_box_zoom_change_what_the_plot_draws_and_reset_restores_it
     );
     // Pan by a tenth of the plot's width to the left (later times come in). The zoomed axes
     // may have other labels, so the plot's rectangle is read again.
-    let (l, t, width, _) = plot_rect(&root, 0, 0);
+    let (_, _, width, _) = plot_rect(&root, 0, 0);
     w.plot_pan(0, 0, -width / 10.0);
     w.frame(32.0).expect("redrawn");
     let p = w.plot_x_range(0, 0);

@@ -73,6 +73,14 @@ pub fn panel_figure(kind: PlotKind, picks: &[Pick], view: &View, ask: &PanelAsk)
     }
     if let (true, [pick]) = (ask.panelled, picks) {
         fig.title = format!("{}: {}", fig.title, pick.run.spec().label);
+        // Alone in its panel, a comparison run needs no dashes to tell it from the others:
+        // drawn as the main run is, the panels read alike and match the legend's key.
+        let dashed = run_style(pick.colour, pick.run);
+        for s in fig.series.iter_mut() {
+            if s.run == Some(pick.id) && dashed.dashed && s.style == dashed {
+                s.style.dashed = false;
+            }
+        }
     }
     let clipped = (picks.len() > 1 && !fig.y_log && fig.y_range.is_none())
         .then(|| outlier_run(&fig, fig.x_range))
@@ -237,6 +245,42 @@ mod tests {
                 pf.fig.title
             );
         }
+    }
+
+    #[test]
+    fn a_comparison_run_is_dashed_overlaid_and_solid_alone_in_its_panel() {
+        let s = Settings::new(Chapter::Combined);
+        let r = Runner::new(s.runs(), 2000).expect("runs");
+        assert!(
+            r.runs()[1].spec().comparison,
+            "chapter 3's second run compares"
+        );
+        let dashes = |layout, panelled: bool| -> Vec<bool> {
+            let panels = Selection::new(2, layout).panels(PlotKind::Position, r.runs());
+            let ask = PanelAsk {
+                panelled,
+                ..PanelAsk::default()
+            };
+            let pf = panel_figure(
+                PlotKind::Position,
+                panels.last().expect("a panel"),
+                &r.view(),
+                &ask,
+            );
+            pf.fig
+                .series
+                .iter()
+                .filter(|s| s.run == Some(1))
+                .map(|s| s.style.dashed)
+                .collect()
+        };
+        let overlaid = dashes(Layout::Overlay, false);
+        assert!(overlaid.contains(&true), "overlaid: told apart by dashes");
+        let alone = dashes(Layout::Panels, true);
+        assert!(
+            !alone.is_empty() && !alone.contains(&true),
+            "alone: {alone:?}"
+        );
     }
 
     #[test]
