@@ -29,6 +29,9 @@ pub enum Stale {
     Full,
 }
 
+/// A box being dragged on a plot: its panel and two corners (CSS px of the panel).
+pub type DraggedBox = (usize, (f64, f64), (f64, f64));
+
 /// One live plot: its elements, panels, the reader's zoom and crosshair, and its options.
 pub struct PlotView {
     kind: PlotKind,
@@ -42,7 +45,7 @@ pub struct PlotView {
     /// Zoom and crosshair.
     pub nav: PlotNav,
     /// The box being dragged: its panel and corners (CSS px of the panel).
-    pub drag: Option<(usize, (f64, f64), (f64, f64))>,
+    pub drag: Option<DraggedBox>,
     /// A log y axis (where offered).
     pub log: bool,
     /// The spacetime diagram's last few periods instead of the whole run.

@@ -135,7 +135,7 @@ impl Selection {
             return Err(SpringsError::invalid(
                 "run",
                 id.to_string(),
-                &format!("must be below {count}, the number of runs"),
+                format!("must be below {count}, the number of runs"),
             ));
         };
         if !shown && *slot && self.shown.iter().filter(|s| **s).count() == 1 {
