@@ -49,8 +49,8 @@ try {
       if (f.querySelector('[data-plot-action="reset"]')) w.plot_hover(plot, 0, layers.clientWidth / 2, layers.clientHeight / 2);
     }
     w.plot_zoom(0, 0, figures[0].querySelector('.layers').clientWidth / 2, 100, 0.5);
+    if (preset) w.scrub(0); // (which pauses: play after it)
     w.set_playing(true);
-    if (preset) w.scrub(0);
     const panels = document.querySelectorAll(`[data-chapter="${chapter}"] .layers`).length;
     const times = [];
     let t = 0;
