@@ -1,5 +1,5 @@
 // Export of what a widget shows: the run as CSV (the columns of `springs simulate`) and each
-// plot as PNG (its canvas layers) or SVG (the same chart code, drawn by plotters' SVG backend).
+// plot as PNG or SVG (the chart code of the canvas, drawn afresh at print resolution).
 // The data comes from the widget (Rust); this file only names files and hands them over.
 
 /** Saves `blob` as a download called `name` (no network: a blob: URL, revoked afterwards). */
@@ -37,21 +37,13 @@ export function svgBlob(widget, plot, width, height) {
 }
 
 /**
- * The panels of one plot, each a list of stacked canvases (axes, then series), side by side
- * on white, as a PNG blob.
+ * Plot `plot` of `widget` as a PNG blob for slides: its panels side by side, `width` × `height`
+ * CSS px, drawn afresh by the chart code at widget.export_png_scale() device pixels per CSS
+ * pixel (at least 2, the screen's ratio when higher), in the page's theme and units.
  */
-export function pngBlob(panels) {
+export function pngBlob(widget, plot, width, height) {
   const out = document.createElement("canvas");
-  out.width = panels.reduce((sum, canvases) => sum + canvases[0].width, 0);
-  out.height = Math.max(...panels.map((canvases) => canvases[0].height));
-  const ctx = out.getContext("2d");
-  ctx.fillStyle = "#ffffff";
-  ctx.fillRect(0, 0, out.width, out.height);
-  let left = 0;
-  for (const canvases of panels) {
-    for (const canvas of canvases) ctx.drawImage(canvas, left, 0, canvases[0].width, canvases[0].height);
-    left += canvases[0].width;
-  }
+  widget.export_png(plot, out, width, height);
   return new Promise((resolve, reject) => {
     out.toBlob((blob) => (blob ? resolve(blob) : reject(new Error("the plot could not be encoded as PNG"))), "image/png");
   });

@@ -7,6 +7,7 @@ import { startEmbed } from "./embed.js";
 import { attachShare, menuChoices, showIgnored } from "./share.js";
 import { applyValue, buildControls, refreshControls, syncPlayButton, wireControls } from "./controls.js";
 import { startTheme, themeInEffect, themeMenu } from "./theme.js";
+import { applyUnits, startUnits, unitsMenu } from "./units.js";
 import { wirePlots } from "./plots.js";
 
 const widgets = new Map();          // chapter -> { widget, root }; each keeps its state while hidden
@@ -16,6 +17,8 @@ let embedded = false;               // ?embed=1: one widget, no navigation (see 
 let linkIgnored = [];               // what the opening link asked for that the page ignored
 let page = null;                    // the page description (Rust's page_description())
 let theme = null;                   // the page's theme (www/theme.js): what was asked, if anything
+let units = null;                   // the page's units (www/units.js)
+let linkUnits = null;               // the units a link asked for, checked by the first widget
 const reducedMotion = window.matchMedia("(prefers-reduced-motion: reduce)").matches;
 
 function reportFailure(error) {
@@ -44,6 +47,8 @@ function ensureWidget(chapter, values) {
     return null;
   }
   widget.set_theme(themeInEffect(theme.asked()));
+  if (linkUnits) linkIgnored.push(...unitsFromLink(widget));
+  applyUnits(widget, units.current());
   const entry = { widget, root };
   widgets.set(chapter, entry);
   const ignored = [...linkIgnored.splice(0), ...restoreValues(widget, values, described, page, menuChoices(root))];
@@ -54,18 +59,55 @@ function ensureWidget(chapter, values) {
     showScrub(root, widget);
     updateUrl("replace");
   });
-  attachShare(root, widget, described, () => widgetState(chapter, widget, embedded, theme.asked()), embedded);
+  attachShare(root, widget, described, () => widgetState(chapter, widget, embedded, theme.asked(), units.current()), embedded);
   showIgnored(root, ignored);
   if (!reducedMotion) widget.set_playing(true);
   syncPlayButton(root, widget);
   return entry;
 }
 
+/**
+ * Takes the units the link asked for, checked by `widget`: a mass or spring constant it refuses
+ * is left at 1 and listed (returned) with the widget's reason, like any ignored link value.
+ */
+function unitsFromLink(widget) {
+  const ignored = [];
+  let good = { system: linkUnits.system, mass: "", k: "" };
+  for (const name of ["mass", "k"]) {
+    if (!linkUnits[name]) continue;
+    const trial = { ...good, [name]: linkUnits[name] };
+    try {
+      applyUnits(widget, trial);
+      good = trial;
+    } catch (error) {
+      ignored.push({ name, value: linkUnits[name], reason: String(error.message ?? error) });
+    }
+  }
+  units.choose(good, [widget]);
+  linkUnits = null;
+  return ignored;
+}
+
+/** The theme menu and the units switch, under the navigation. */
+function displayMenus() {
+  const menus = document.createElement("div");
+  menus.className = "display-choices";
+  const live = () => [...widgets.values()].filter(Boolean).map((entry) => entry.widget);
+  menus.append(
+    themeMenu(page.themes, theme, () => updateUrl("replace")),
+    unitsMenu(page.units, units, (next) => {
+      units.choose(next, live());
+      updateUrl("replace");
+    }),
+  );
+  return menus;
+}
+
 function updateUrl(mode) {
   if (!active) return;
   const entry = widgets.get(active);
   const asked = theme.asked();
-  const query = toQuery(entry ? widgetState(active, entry.widget, embedded, asked) : { chapter: active, embed: embedded, theme: asked, values: {} });
+  const query = toQuery(entry ? widgetState(active, entry.widget, embedded, asked, units.current()) : { chapter: active, embed: embedded, theme: asked, units: units.current(), values: {} });
   if (query === window.location.search) return;
   if (mode === "push") history.pushState(null, "", query);
   else history.replaceState(null, "", query);
@@ -167,9 +209,11 @@ async function main() {
   theme = startTheme(state.theme, (name) => {
     for (const entry of widgets.values()) entry?.widget.set_theme(name);
   });
-  if (!embedded) document.querySelector("nav").after(themeMenu(page.themes, theme, () => updateUrl("replace")));
+  linkUnits = state.units;
+  units = startUnits(null);
   if (embedded) startEmbed(state.chapter);
   showChapter(state.chapter, state.values, "replace");
+  if (!embedded) document.querySelector("nav").after(displayMenus());
   document.querySelector("nav").addEventListener("click", (event) => {
     const link = event.target.closest("[data-nav]");
     if (!link) return;

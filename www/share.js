@@ -111,11 +111,11 @@ function addPlotButtons(root, widget, chapter) {
     const figure = button.closest("figure");
     // One group of stacked canvases (axes, series) per panel, side by side.
     const panels = [...figure.querySelectorAll(".layers")].map((layers) => [...layers.querySelectorAll("canvas")]);
+    const width = panels.reduce((sum, p) => sum + p[0].getBoundingClientRect().width, 0);
+    const { height } = panels[0][0].getBoundingClientRect();
     if (button.dataset.export === "png") {
-      download(await pngBlob(panels), fileName(chapter, names[i], "png"));
+      download(await pngBlob(widget, i, width, height), fileName(chapter, names[i], "png"));
     } else {
-      const width = panels.reduce((sum, p) => sum + p[0].getBoundingClientRect().width, 0);
-      const { height } = panels[0][0].getBoundingClientRect();
       download(svgBlob(widget, i, width, height), fileName(chapter, names[i], "svg"));
     }
   });

@@ -3,6 +3,7 @@
 //
 // state = { chapter: one of the page description's chapter ids, embed: boolean,
 //           theme: one of the description's themes or null (follow the reader's preference),
+//           units: null (nondimensional) or { system, mass, k } as the link gives them,
 //           values: { name: "string value", ... } }
 // The widget (Rust) owns the meaning of every value: it parses and validates each one
 // (widget.set_param throws an Error with a readable message) and says which of its settings
@@ -23,7 +24,8 @@ export function chapterIds(page) {
 
 /**
  * Reads a state from a query string such as "?chapter=2&a=0.05&embed=1", against the page
- * description `page`. Returns { chapter, embed, theme, values, ignored, unknownChapter }: `values`
+ * description `page`. Returns { chapter, embed, theme, units, values, ignored, unknownChapter }:
+ * `units` is null or { system, mass, k } (strings; the widget checks mass and k); `values`
  * holds every other parameter as given (the widget validates them, see restoreValues);
  * `ignored` lists what was refused here (an unknown chapter, a bad embed flag, a repeated or
  * overlong parameter).
@@ -38,6 +40,7 @@ export function parseQuery(search, page) {
   let chapter = first.id;
   let embed = false;
   let theme = null;
+  let unitsAsked = null; // what the link says of the units, field by field
   let unknownChapter = null;
   for (const [name, value] of query) {
     if (seen.has(name)) {
@@ -57,18 +60,24 @@ export function parseQuery(search, page) {
     } else if (name === "theme") {
       if (page.themes.includes(value)) theme = value;
       else ignored.push(ignoredItem(name, value, `must be one of ${page.themes.join(", ")}; following the system's light or dark setting`));
+    } else if (name === "units") {
+      if (page.units.includes(value)) unitsAsked = { ...unitsAsked, system: value };
+      else ignored.push(ignoredItem(name, value, `must be one of ${page.units.join(", ")}; showing nondimensional values`));
+    } else if ((name === "mass" || name === "k") && value.length <= page.maxValueChars) {
+      unitsAsked = { ...unitsAsked, [name]: value };
     } else if (value.length > page.maxValueChars) {
       ignored.push(ignoredItem(name, value, `longer than ${page.maxValueChars} characters`));
     } else {
       values[name] = value;
     }
   }
-  return { chapter, embed, theme, values, ignored, unknownChapter };
+  const units = unitsAsked && { system: "natural", mass: "", k: "", ...unitsAsked };
+  return { chapter, embed, theme, units, values, ignored, unknownChapter };
 }
 
 /**
  * Writes a state as a relative query string ("?chapter=...&...", plus "&embed=1" if embedded and
- * "&theme=..." if a theme was asked for).
+ * "&theme=..." if a theme was asked for, "&units=si&mass=...&k=..." for SI units).
  */
 export function toQuery(state) {
   const query = new URLSearchParams();
@@ -76,6 +85,10 @@ export function toQuery(state) {
   for (const [name, value] of Object.entries(state.values)) query.set(name, value);
   if (state.embed) query.set("embed", "1");
   if (state.theme) query.set("theme", state.theme);
+  if (state.units?.system === "si") {
+    query.set("units", "si");
+    for (const name of ["mass", "k"]) if (state.units[name]) query.set(name, state.units[name]);
+  }
   return "?" + query.toString();
 }
 
@@ -88,10 +101,10 @@ export function linkTo(state, href = window.location.href) {
 }
 
 /** The state of one chapter's widget, read back from the widget itself (and the page's theme). */
-export function widgetState(chapter, widget, embed = false, theme = null) {
+export function widgetState(chapter, widget, embed = false, theme = null, units = null) {
   const values = {};
   for (const [name, value] of widget.state_pairs()) values[name] = value;
-  return { chapter, embed, theme, values };
+  return { chapter, embed, theme, units, values };
 }
 
 /**

@@ -7,6 +7,7 @@
 use crate::charts::THEMES;
 
 use super::chapter::Chapter;
+use super::display_units::UnitSystem;
 use super::figures::caption;
 use super::readout::Readout;
 use super::setting_specs::{Input, SettingSpec, MAX_VALUE_CHARS, SETTINGS};
@@ -135,6 +136,7 @@ pub fn page_description() -> String {
         ("settings", array(SETTINGS.iter().map(setting))),
         ("readouts", array(readouts)),
         ("themes", array(THEMES.iter().map(|t| text(t)))),
+        ("units", array(UnitSystem::NAMES.iter().map(|t| text(t)))),
         ("maxValueChars", MAX_VALUE_CHARS.to_string()),
     ])
 }
@@ -188,6 +190,7 @@ mod tests {
             ["preset", "a", "dt", "steps", "speed"]
         );
         assert!(d.contains("\"themes\":[\"light\",\"dark\",\"projector\"]"));
+        assert!(d.contains("\"units\":[\"natural\",\"si\"]"));
         assert_eq!(file_part(Chapter::Delayed), "ch2");
         assert_eq!(file_part(Chapter::Closing), "closing");
     }

@@ -5,6 +5,8 @@
 
 use crate::analysis::units::Units;
 use crate::charts::{scientific, MINUS};
+use crate::error::SpringsError;
+use crate::number::parse_decimal;
 
 /// What kind of quantity a number is.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -41,6 +43,32 @@ pub enum UnitSystem {
 impl UnitSystem {
     /// The names the `units` setting takes.
     pub const NAMES: [&'static str; 2] = ["natural", "si"];
+
+    /// The system called `name` ("natural" or "si") for a mass of `mass` kg on a spring of `k`
+    /// N/m, both as typed (ignored for "natural"; empty means 1). A bad value is an error
+    /// naming it and saying what is allowed.
+    pub fn parse(name: &str, mass: &str, k: &str) -> Result<UnitSystem, SpringsError> {
+        let number = |what: &'static str, text: &str| -> Result<f64, SpringsError> {
+            if text.trim().is_empty() {
+                return Ok(1.0);
+            }
+            parse_decimal(text).map_err(|e| {
+                SpringsError::invalid(what, text, format!("{}; {}", e.reason(), POSITIVE))
+            })
+        };
+        match name.trim() {
+            "natural" => Ok(UnitSystem::Natural),
+            "si" => Ok(UnitSystem::Si(Units::new(
+                number("mass", mass)?,
+                number("k", k)?,
+            )?)),
+            other => Err(SpringsError::invalid(
+                "units",
+                other,
+                format!("must be one of {}", UnitSystem::NAMES.join(", ")),
+            )),
+        }
+    }
 
     /// What a nondimensional value of kind `d` is multiplied by to show it.
     pub fn factor(&self, d: Dimension) -> f64 {
@@ -104,6 +132,9 @@ impl UnitSystem {
         format!("{t} ({unit})")
     }
 }
+
+/// What the mass and the spring constant must be.
+const POSITIVE: &str = "must be a finite number > 0";
 
 /// `v` to `digits` significant digits: fixed notation between 10⁻³ and 10⁵, else scientific
 /// with a superscript power; the minus sign is U+2212.
@@ -182,6 +213,34 @@ mod tests {
             u.axis_title("(E − E₀) / E₀", Dimension::Ratio),
             "(E − E₀) / E₀"
         );
+    }
+
+    #[test]
+    fn a_system_is_parsed_from_its_name_and_the_values_as_typed() {
+        assert_eq!(
+            UnitSystem::parse("natural", "abc", ""),
+            Ok(UnitSystem::Natural)
+        );
+        assert_eq!(UnitSystem::parse("si", "", " "), Ok(si(1.0, 1.0)));
+        assert_eq!(UnitSystem::parse("si", "0,25", "4"), Ok(si(0.25, 4.0)));
+        let cases = [
+            ("si", "0", "1", "mass"),
+            ("si", "1", "-2", "k"),
+            ("si", "heavy", "1", "mass"),
+            ("si", "1", "NaN", "k"),
+            ("imperial", "1", "1", "natural, si"),
+        ];
+        for (name, mass, k, said) in cases {
+            let err = UnitSystem::parse(name, mass, k)
+                .expect_err(mass)
+                .to_string();
+            assert!(err.contains(said), "{name} {mass} {k}: {err}");
+            assert!(!err.contains('\n'), "one line: {err}");
+        }
+        let err = UnitSystem::parse("si", "heavy", "1")
+            .expect_err("a word")
+            .to_string();
+        assert!(err.contains("> 0"), "says what is allowed: {err}");
     }
 
     #[test]

@@ -1,10 +1,14 @@
 //! Export of what a widget shows: a recorded run as CSV with the columns of `springs simulate`,
-//! and a plot as an SVG document drawn by the same chart code as the canvas (`charts::to_svg`).
+//! and a plot as an SVG document or a PNG image for slides, drawn by the same chart code as the
+//! canvas in the page's theme and units. The PNG is drawn afresh at [`png_scale`] device pixels
+//! per CSS pixel (at least 2, the screen's devicePixelRatio when higher), not copied from the
+//! canvas.
 //!
 //! The text-making parts name no browser API and are tested natively; the `Widget` methods the
 //! page's export buttons call exist only on wasm32.
 
-use plotters::prelude::{IntoDrawingArea, SVGBackend};
+use plotters::coord::Shift;
+use plotters::prelude::{DrawingArea, DrawingBackend, IntoDrawingArea, SVGBackend};
 
 use crate::charts::{
     draw, mark_clipped, nice_bounds, reduce_to_columns, ChartError, Figure, Theme,
@@ -13,6 +17,8 @@ use crate::charts::{
 use crate::csv::{sample_columns, trace_csv};
 
 use super::chapter::PlotKind;
+#[cfg(test)]
+use super::display_units::UnitSystem;
 use super::plot_figure::{panel_figure, PanelAsk};
 use super::runner::View;
 use super::selection::Pick;
@@ -20,6 +26,38 @@ use crate::experiment::Run;
 
 /// Columns per pixel of an exported plot's width: finer than the page, so print stays smooth.
 const SVG_COLUMNS_PER_PX: u32 = 2;
+/// Fewest device pixels per CSS pixel of an exported PNG: sharp on slides and HiDPI screens.
+pub const MIN_PNG_SCALE: f64 = 2.0;
+/// Most device pixels per CSS pixel of an exported PNG.
+pub const MAX_PNG_SCALE: f64 = 4.0;
+/// Largest side of an exported PNG in device pixels (a canvas much larger fails to encode).
+pub const MAX_PNG_SIDE: u32 = 8192;
+
+/// Device pixels per CSS pixel of an exported PNG on a screen of `dpr`: at least
+/// [`MIN_PNG_SCALE`], the screen's own ratio when higher, at most [`MAX_PNG_SCALE`].
+pub fn png_scale(dpr: f64) -> f64 {
+    if dpr.is_finite() {
+        dpr.clamp(MIN_PNG_SCALE, MAX_PNG_SCALE)
+    } else {
+        MIN_PNG_SCALE
+    }
+}
+
+/// The size in device pixels of a PNG of a `css` (width, height) plot at `scale`, or a message
+/// saying why not when a side would be empty or over [`MAX_PNG_SIDE`].
+pub fn png_size(css: (f64, f64), scale: f64) -> Result<(u32, u32), String> {
+    let (w, h) = ((css.0 * scale).round(), (css.1 * scale).round());
+    let fits = |v: f64| v.is_finite() && (1.0..=f64::from(MAX_PNG_SIDE)).contains(&v);
+    if fits(w) && fits(h) {
+        Ok((w as u32, h as u32))
+    } else {
+        Err(format!(
+            "a PNG of {} × {} CSS px at {scale}× would be {w} × {h} pixels: each side must be \
+             from 1 to {MAX_PNG_SIDE} pixels",
+            css.0, css.1
+        ))
+    }
+}
 
 /// The CSV of one run: the columns `springs simulate` writes for its model.
 pub fn run_csv(run: &Run) -> String {
@@ -62,42 +100,75 @@ fn print_figure(kind: PlotKind, picks: &[Pick], view: &View, ask: &PanelAsk, wid
     fig
 }
 
-/// The plot `kind` as `view` shows it (cursor, time window), each of `panels` (the runs each
-/// panel shows, asked as `asks` says) side by side, as an SVG document of `width` × `height`
-/// px.
+/// What an export shows: each panel's runs, the view (cursor, time window) and what each
+/// panel is asked to show (zoom, log scale, units).
+#[derive(Clone, Copy)]
+pub struct Shown<'a> {
+    /// The runs of each panel, side by side.
+    pub panels: &'a [Vec<Pick<'a>>],
+    /// The cursor and time window.
+    pub view: &'a View,
+    /// What each panel is asked to show.
+    pub asks: &'a [PanelAsk],
+}
+
+/// Draws plot `kind` as `shown` on `root` (any backend, `width` device px wide), in `theme`.
+pub fn draw_plot<DB: DrawingBackend>(
+    root: &DrawingArea<DB, Shift>,
+    kind: PlotKind,
+    shown: Shown,
+    width: u32,
+    theme: &Theme,
+) -> Result<(), ChartError> {
+    let backend = |e: plotters::drawing::DrawingAreaErrorKind<DB::ErrorType>| {
+        ChartError::Backend(e.to_string())
+    };
+    root.fill(&theme.background).map_err(backend)?;
+    let count = shown.panels.len().max(1);
+    let areas = root.split_evenly((1, count));
+    let each = width / count as u32;
+    for (i, (picks, area)) in shown.panels.iter().zip(&areas).enumerate() {
+        let ask = shown.asks.get(i).copied().unwrap_or_default();
+        draw(
+            &print_figure(kind, picks, shown.view, &ask, each),
+            area,
+            theme,
+        )?;
+    }
+    root.present().map_err(backend)
+}
+
+/// The plot `kind` as `shown`, each panel side by side, as an SVG document of `width` ×
+/// `height` px in `theme`.
 pub fn plot_svg(
     kind: PlotKind,
-    panels: &[Vec<Pick>],
-    view: &View,
-    asks: &[PanelAsk],
+    shown: Shown,
     (width, height): (u32, u32),
+    theme: &Theme,
 ) -> Result<String, ChartError> {
     if width > 20_000 || height > 20_000 {
         return Err(ChartError::TooLarge { width, height });
     }
-    let theme = Theme::light().with_svg_fonts();
-    let count = panels.len().max(1);
+    let theme = theme.clone().with_svg_fonts();
     let mut out = String::new();
     {
         let root = SVGBackend::with_string(&mut out, (width, height)).into_drawing_area();
-        let areas = root.split_evenly((1, count));
-        let each = width / count as u32;
-        for (i, (picks, area)) in panels.iter().zip(&areas).enumerate() {
-            let ask = asks.get(i).copied().unwrap_or_default();
-            draw(&print_figure(kind, picks, view, &ask, each), area, &theme)?;
-        }
-        root.present()
-            .map_err(|e| ChartError::Backend(e.to_string()))?;
+        draw_plot(&root, kind, shown, width, &theme)?;
     }
     Ok(out)
 }
 
 #[cfg(target_arch = "wasm32")]
 mod wasm {
+    use plotters::prelude::IntoDrawingArea;
+    use plotters_canvas::CanvasBackend;
     use wasm_bindgen::prelude::*;
+    use web_sys::HtmlCanvasElement;
 
+    use super::super::chapter::PlotKind;
+    use super::super::plot_figure::PanelAsk;
     use super::super::widget::Widget;
-    use super::{plot_svg, run_csv};
+    use super::{draw_plot, plot_svg, png_scale, png_size, run_csv, Shown};
 
     fn js_error(message: String) -> JsValue {
         js_sys::Error::new(&message).into()
@@ -117,12 +188,49 @@ mod wasm {
         /// Plot `plot` (in page order) as an SVG document of `width` × `height` px, as shown now
         /// (the runs shown, in panels or overlaid, zoomed, on a log axis as on the page).
         pub fn export_svg(&self, plot: usize, width: u32, height: u32) -> Result<String, JsValue> {
-            let count = self.export_plot_kinds().len();
-            let (kind, asks) = self
-                .export_plot(plot)
-                .ok_or_else(|| js_error(format!("plot {plot}: this widget has {count} plots")))?;
+            let (kind, asks) = self.plot_asks(plot)?;
             let panels = self.export_selection().panels(kind, self.export_runs());
-            plot_svg(kind, &panels, &self.export_view(), &asks, (width, height))
+            let view = self.export_view();
+            let shown = Shown {
+                panels: &panels,
+                view: &view,
+                asks: &asks,
+            };
+            plot_svg(kind, shown, (width, height), self.export_theme())
+                .map_err(|e| js_error(e.to_string()))
+        }
+
+        /// Device pixels per CSS pixel of a PNG export on this screen (at least 2).
+        pub fn export_png_scale(&self) -> f64 {
+            png_scale(super::super::surface::device_pixel_ratio())
+        }
+
+        /// Draws plot `plot` as shown now onto `canvas` (not on the page) for a PNG: a plot of
+        /// `width` × `height` CSS px at [`Widget::export_png_scale`] device pixels per CSS
+        /// pixel, in the page's theme and units, on its background. The canvas is resized.
+        pub fn export_png(
+            &self,
+            plot: usize,
+            canvas: HtmlCanvasElement,
+            width: f64,
+            height: f64,
+        ) -> Result<(), JsValue> {
+            let (kind, asks) = self.plot_asks(plot)?;
+            let scale = self.export_png_scale();
+            let (w, h) = png_size((width, height), scale).map_err(js_error)?;
+            canvas.set_width(w);
+            canvas.set_height(h);
+            let panels = self.export_selection().panels(kind, self.export_runs());
+            let view = self.export_view();
+            let shown = Shown {
+                panels: &panels,
+                view: &view,
+                asks: &asks,
+            };
+            let theme = self.export_theme().clone().with_scale(scale);
+            let backend = CanvasBackend::with_canvas_object(canvas)
+                .ok_or_else(|| js_error("the export canvas has no 2d context".into()))?;
+            draw_plot(&backend.into_drawing_area(), kind, shown, w, &theme)
                 .map_err(|e| js_error(e.to_string()))
         }
 
@@ -142,6 +250,14 @@ mod wasm {
                 .collect()
         }
     }
+
+    impl Widget {
+        fn plot_asks(&self, plot: usize) -> Result<(PlotKind, Vec<PanelAsk>), JsValue> {
+            let count = self.export_plot_kinds().len();
+            self.export_plot(plot)
+                .ok_or_else(|| js_error(format!("plot {plot}: this widget has {count} plots")))
+        }
+    }
 }
 
 #[cfg(test)]
@@ -156,7 +272,32 @@ mod tests {
         view: &View,
         size: (u32, u32),
     ) -> Result<String, ChartError> {
-        plot_svg(kind, &[all(runs)], view, &[PanelAsk::default()], size)
+        svg_as(
+            kind,
+            runs,
+            view,
+            size,
+            (&Theme::light(), UnitSystem::Natural),
+        )
+    }
+
+    fn svg_as(
+        kind: PlotKind,
+        runs: &[Run],
+        view: &View,
+        size: (u32, u32),
+        (theme, units): (&Theme, UnitSystem),
+    ) -> Result<String, ChartError> {
+        let asks = [PanelAsk {
+            units,
+            ..PanelAsk::default()
+        }];
+        let shown = Shown {
+            panels: &[all(runs)],
+            view,
+            asks: &asks,
+        };
+        plot_svg(kind, shown, size, theme)
     }
 
     #[test]
@@ -195,6 +336,59 @@ mod tests {
             (50_000, 260),
         );
         assert!(huge.is_err(), "an absurd size is an error, not a panic");
+        // The page's theme goes into the export: the dark background and text colours.
+        let dark = Theme::dark();
+        let (runs, view) = (runner.runs(), runner.view());
+        let doc = svg_as(
+            PlotKind::Position,
+            runs,
+            &view,
+            (480, 260),
+            (&dark, UnitSystem::Natural),
+        );
+        let hex = |c: plotters::style::RGBColor| format!("#{:02X}{:02X}{:02X}", c.0, c.1, c.2);
+        let upper = doc.expect("drawn").to_uppercase();
+        assert!(upper.contains(&hex(dark.background)), "dark background");
+        assert!(upper.contains(&hex(dark.text)), "dark theme's text colour");
+        assert!(
+            !upper.contains("#FFFFFF"),
+            "no white left from the light theme"
+        );
+        // And the page's units: an SVG in SI names seconds and metres.
+        let si = UnitSystem::parse("si", "1", "1").expect("SI");
+        let doc = svg_as(
+            PlotKind::Position,
+            runs,
+            &view,
+            (480, 260),
+            (&Theme::light(), si),
+        );
+        let doc = doc.expect("drawn");
+        assert!(doc.contains("time t (s)") && doc.contains("position x (m)"));
+    }
+
+    #[test]
+    fn a_png_is_at_least_twice_the_css_size_and_the_screen_ratio_when_higher() {
+        assert_eq!(png_scale(1.0), 2.0);
+        assert_eq!(png_scale(1.5), 2.0);
+        assert_eq!(png_scale(2.0), 2.0);
+        assert_eq!(png_scale(3.0), 3.0);
+        assert_eq!(png_scale(f64::NAN), MIN_PNG_SCALE);
+        assert_eq!(png_scale(20.0), MAX_PNG_SCALE);
+        assert_eq!(png_size((378.0, 270.0), 2.0).expect("fits"), (756, 540));
+        assert_eq!(png_size((378.4, 270.2), 3.0).expect("fits"), (1135, 811));
+        for bad in [
+            (5000.0, 300.0),
+            (0.0, 300.0),
+            (f64::NAN, 300.0),
+            (-4.0, 10.0),
+        ] {
+            let err = png_size(bad, 2.0).expect_err("refused");
+            assert!(
+                err.contains("each side must be from 1 to 8192 pixels"),
+                "{err}"
+            );
+        }
     }
 
     #[test]
@@ -213,14 +407,14 @@ mod tests {
             panelled: true,
             ..PanelAsk::default()
         };
-        let doc = plot_svg(
-            PlotKind::Position,
-            &panels,
-            &r.view(),
-            &[ask; 3],
-            (1200, 300),
-        )
-        .expect("drawn");
+        let view = r.view();
+        let asks = [ask; 3];
+        let shown = Shown {
+            panels: &panels,
+            view: &view,
+            asks: &asks,
+        };
+        let doc = plot_svg(PlotKind::Position, shown, (1200, 300), &Theme::light()).expect("drawn");
         for label in ["(a) a = 0.001", "(b) a = 0.01", "(c) a = 0.05"] {
             assert!(
                 doc.contains(&format!("Position: {label}")),
@@ -228,14 +422,13 @@ mod tests {
             );
         }
         let overlaid = Selection::new(3, Layout::Overlay).panels(PlotKind::Position, r.runs());
-        let doc = plot_svg(
-            PlotKind::Position,
-            &overlaid,
-            &r.view(),
-            &[PanelAsk::default()],
-            (600, 300),
-        )
-        .expect("drawn");
+        let asks = [PanelAsk::default()];
+        let shown = Shown {
+            panels: &overlaid,
+            asks: &asks,
+            ..shown
+        };
+        let doc = plot_svg(PlotKind::Position, shown, (600, 300), &Theme::light()).expect("drawn");
         assert!(
             doc.contains(crate::charts::CLIPPED_NOTE),
             "the legend says (c) is clipped"

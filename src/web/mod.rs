@@ -14,6 +14,7 @@ pub mod figures;
 mod figures_analysis;
 mod figures_spacetime;
 pub mod plot_figure;
+pub mod plot_units;
 pub mod plot_nav;
 pub mod readout;
 pub mod recording;

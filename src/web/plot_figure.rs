@@ -3,6 +3,8 @@
 //! range when there is one, with the run that would bury the others (if any) set aside to be
 //! clipped; and the legend a plot shows beside its canvases. Plain data: tested natively.
 
+use super::display_units::{Dimension, UnitSystem};
+use super::plot_units::in_units;
 use crate::charts::{
     bounds_without, outlier_run, scientific, AxisRange, Figure, SeriesStyle, CLIPPED_NOTE,
 };
@@ -25,6 +27,8 @@ pub struct PanelAsk {
     pub zoom_y: Option<AxisRange>,
     /// Whether the panel is one of several (its title then names its run).
     pub panelled: bool,
+    /// The units the page shows; the zoomed ranges are in them.
+    pub units: UnitSystem,
 }
 
 /// A panel's figure and the run it draws clipped.
@@ -54,15 +58,18 @@ pub fn fit_bounds(fig: &Figure, clipped: Option<usize>) -> Option<AxisRange> {
 /// The figure of one panel of a plot of `kind` showing `picks`.
 pub fn panel_figure(kind: PlotKind, picks: &[Pick], view: &View, ask: &PanelAsk) -> PanelFigure {
     let zoom = ask.zoom_x.filter(|_| kind.is_time_plot());
+    // A zoom is in the units shown; the window it asks of the runs is in τ.
+    let per_tau = ask.units.factor(Dimension::Time);
     let window = match zoom {
         Some((from, to)) => View {
             tau: view.tau,
-            from,
-            to,
+            from: from / per_tau,
+            to: to / per_tau,
         },
         None => *view,
     };
     let mut fig = build(kind, picks, &window, ask.options);
+    in_units(&mut fig, kind, &ask.units);
     if let Some(z) = zoom {
         fig.x_range = Some(z);
         fig.soft_ranges.0 = false;

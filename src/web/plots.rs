@@ -11,6 +11,7 @@ use crate::charts::{css, AxisRange, Figure, Theme, ZoomLimits};
 use crate::experiment::Run;
 
 use super::chapter::PlotKind;
+use super::display_units::UnitSystem;
 use super::figures::{caption, is_history, Options};
 use super::plot_figure::{legend, panel_figure, LegendEntry, PanelAsk};
 use super::plot_nav::PlotNav;
@@ -51,6 +52,8 @@ pub struct PlotView {
     /// The spacetime diagram's last few periods instead of the whole run.
     pub recent: bool,
     legend_key: String,
+    /// The units the page shows (set by the widget; zoom ranges are in them).
+    pub units: UnitSystem,
     drawn_ms: f64,
     stale: Stale,
 }
@@ -122,6 +125,7 @@ impl PlotView {
             legend_key: String::new(),
             drawn_ms: f64::NEG_INFINITY,
             stale: Stale::Full,
+            units: UnitSystem::Natural,
         })
     }
 
@@ -213,6 +217,7 @@ impl PlotView {
             zoom_x: self.nav.zoom_x,
             zoom_y,
             panelled,
+            units: self.units,
         };
         if self.panels.is_empty() {
             return vec![ask(None)];
@@ -221,12 +226,13 @@ impl PlotView {
     }
 
     /// Limits on zooming a time plot: no narrower than a thousandth of the view's window, and
-    /// inside the recording (from release to the later of the head and the window's end).
-    pub fn limits(view: &View, head: f64) -> ZoomLimits {
+    /// inside the recording (from release to the later of the head and the window's end), in
+    /// the units shown (`per_tau` of them per unit of τ).
+    pub fn limits(view: &View, head: f64, per_tau: f64) -> ZoomLimits {
         let window = (view.to - view.from).max(1e-9);
         ZoomLimits {
-            min_span: window * 1e-3,
-            bounds: Some((0.0, head.max(view.to))),
+            min_span: window * 1e-3 * per_tau,
+            bounds: Some((0.0, head.max(view.to) * per_tau)),
         }
     }
 

@@ -9,6 +9,7 @@ use crate::events::summary;
 use crate::experiment::Run;
 use crate::trace::Column;
 
+use super::display_units::{significant, Dimension, UnitSystem};
 use super::recording::{recent_crossings, RECENT_ROWS};
 
 /// The texts of one widget's readouts.
@@ -120,18 +121,39 @@ impl Readouts {
     }
 }
 
-fn fmt_sig(v: f64) -> String {
-    if !v.is_finite() {
-        "–".to_string()
-    } else if v != 0.0 && (v.abs() < 1e-3 || v.abs() >= 1e5) {
-        format!("{v:.3e}")
+/// Significant digits of a readout.
+const DIGITS: usize = 6;
+
+/// A readout's number in `units`: six significant digits, a superscript power of ten outside
+/// 10⁻³ to 10⁵ ("2.81735×10⁻⁷", never "2.817e-7"), its SI unit after it, "–" if not finite.
+fn fmt_sig(v: f64, d: Dimension, units: &UnitSystem) -> String {
+    if v.is_finite() {
+        units.show(v, d, DIGITS)
     } else {
-        format!("{v:.5}")
+        "–".to_string()
     }
 }
 
-/// Readouts at the cursor `tau`; the first run is the main one.
-pub fn readouts(runs: &[Run], tau: f64) -> Readouts {
+/// A relative change to three significant digits with its sign: "+2.82×10⁻⁷", "−0.125".
+fn signed(v: f64) -> String {
+    let text = significant(v, 3);
+    if v > 0.0 {
+        format!("+{text}")
+    } else {
+        text
+    }
+}
+
+/// The label of readout `r` in `units`: the nondimensional time τ is t when shown in seconds.
+pub fn label_in(r: Readout, units: &UnitSystem) -> &'static str {
+    match r {
+        Readout::Tau if units.is_si() => "t",
+        _ => r.label(),
+    }
+}
+
+/// Readouts at the cursor `tau` in `units`; the first run is the main one.
+pub fn readouts(runs: &[Run], tau: f64, units: &UnitSystem) -> Readouts {
     let Some(main) = runs.first() else {
         return Readouts::default();
     };
@@ -140,30 +162,35 @@ pub fn readouts(runs: &[Run], tau: f64) -> Readouts {
     let end = row + 1;
     let energy = t.column(Column::Energy);
     let (e0, e) = (energy[0], energy[row]);
+    let energy_text = |v: f64| fmt_sig(v, Dimension::Energy, units);
     let denergy = if e0 != 0.0 {
-        format!(
-            "{} ({:+.2e} relative)",
-            fmt_sig(e - e0),
-            (e - e0) / e0.abs()
-        )
+        let relative = (e - e0) / e0.abs();
+        format!("{} ({} relative)", energy_text(e - e0), signed(relative))
     } else {
-        fmt_sig(e - e0)
+        energy_text(e - e0)
     };
+    let time_text = |v: f64| fmt_sig(v, Dimension::Time, units);
     let crossings = recent_crossings(main, end);
     let period = periods(&crossings)
         .last()
-        .map_or("–".to_string(), |p| fmt_sig(p.1));
+        .map_or("–".to_string(), |p| time_text(p.1));
     let amp = current_amplitude(main, end);
     let (exact, what) = reference_period(main.params(), amp);
     let vmax = max_speed(main, tau);
+    let (tau_text, vmax) = if units.is_si() {
+        let speed = units.show(vmax, Dimension::Velocity, 3);
+        (time_text(tau), format!("{vmax:.4} ({speed})"))
+    } else {
+        (format!("{tau:.3}"), format!("{vmax:.4}"))
+    };
     Readouts {
-        tau: format!("{tau:.3}"),
+        tau: tau_text,
         steps: steps_at(main, row).to_string(),
-        energy: fmt_sig(e),
+        energy: energy_text(e),
         denergy,
         period,
-        exact: format!("{} ({what})", fmt_sig(exact)),
-        vmax: format!("{vmax:.4}"),
+        exact: format!("{} ({what})", time_text(exact)),
+        vmax,
         warning: warnings(runs, tau),
     }
 }
@@ -248,7 +275,7 @@ mod tests {
         let mut s = Settings::new(Chapter::Intro);
         s.set("a", "1.5").expect("a");
         let r = Runner::new(s.runs(), 1000).expect("runner");
-        let out = readouts(r.runs(), r.head_tau());
+        let out = readouts(r.runs(), r.head_tau(), &UnitSystem::Natural);
         assert!(out.warning.contains("light speed"), "{}", out.warning);
         let vmax: f64 = out.vmax.parse().expect("a number");
         assert!(
@@ -261,11 +288,80 @@ mod tests {
     #[test]
     fn measured_period_matches_the_exact_one_in_chapter_one() {
         let r = Runner::new(Settings::new(Chapter::Relativistic).runs(), 3000).expect("runner");
-        let out = readouts(r.runs(), r.head_tau());
+        let out = readouts(r.runs(), r.head_tau(), &UnitSystem::Natural);
         let measured: f64 = out.period.parse().expect("a measured period");
         // T1(1) = 7.38068454944 (docs/physics.md §Relativistic oscillator); leapfrog at dt = 0.01 is well within 1e-3.
         assert!((measured - 7.380_684_549_44).abs() < 1e-3, "{measured}");
         assert!(out.denergy.contains("relative"));
         assert!(out.exact.starts_with("7.38068"), "{}", out.exact);
+        assert!(
+            out.energy.parse::<f64>().is_ok(),
+            "plain digits: {}",
+            out.energy
+        );
+    }
+
+    #[test]
+    fn in_si_the_readouts_give_seconds_joules_and_metres_per_second() {
+        use crate::analysis::units::SPEED_OF_LIGHT;
+        let r = Runner::new(Settings::new(Chapter::Relativistic).runs(), 3000).expect("runner");
+        let natural = readouts(r.runs(), r.head_tau(), &UnitSystem::Natural);
+        // 4 kg on 1 N/m: t0 = 2 s, so every time doubles; E in units of m c² = 4 c² J.
+        let si = UnitSystem::parse("si", "4", "1").expect("SI");
+        let out = readouts(r.runs(), r.head_tau(), &si);
+        let number = |text: &str, unit: &str| -> f64 {
+            let t = text
+                .split(" (")
+                .next()
+                .expect("a value")
+                .trim_end_matches(unit)
+                .trim();
+            match t.split_once("×10") {
+                None => t.parse().expect("a number"),
+                Some((m, p)) => {
+                    let digits: String = p.chars().map(superscript_digit).collect();
+                    m.parse::<f64>().expect("a mantissa")
+                        * 10f64.powi(digits.parse().expect("a power"))
+                }
+            }
+        };
+        let period: f64 = natural.period.parse().expect("a period");
+        assert!(out.period.ends_with(" s"), "{}", out.period);
+        assert!(
+            (number(&out.period, "s") / period - 2.0).abs() < 1e-5,
+            "{}",
+            out.period
+        );
+        assert!(
+            out.exact.starts_with("14.7614 s ("),
+            "2 T1(1) = 14.76137: {}",
+            out.exact
+        );
+        let e: f64 = natural.energy.parse().expect("an energy");
+        let joules = number(&out.energy, "J");
+        assert!(out.energy.ends_with(" J"), "{}", out.energy);
+        assert!((joules / (4.0 * SPEED_OF_LIGHT * SPEED_OF_LIGHT * e) - 1.0).abs() < 1e-5);
+        assert!(
+            out.vmax.starts_with(&natural.vmax) && out.vmax.ends_with(" m/s)"),
+            "{}",
+            out.vmax
+        );
+        assert_eq!(label_in(Readout::Tau, &si), "t");
+        assert_eq!(label_in(Readout::Tau, &UnitSystem::Natural), "τ");
+    }
+
+    #[test]
+    fn a_relative_change_carries_its_sign_and_a_real_power_of_ten() {
+        assert_eq!(signed(2.817_35e-7), "+2.82×10⁻⁷");
+        assert_eq!(signed(-0.125), "−0.125");
+        assert_eq!(signed(0.0), "0.00");
+    }
+
+    fn superscript_digit(c: char) -> char {
+        match "⁰¹²³⁴⁵⁶⁷⁸⁹".chars().position(|d| d == c) {
+            Some(i) => char::from(b'0' + i as u8),
+            None if c == '⁻' => '-',
+            None => c,
+        }
     }
 }

@@ -15,7 +15,7 @@ use super::display_units::UnitSystem;
 use super::layout_bar::{layout_bar, show_layout};
 use super::plot_figure::PanelAsk;
 use super::plots::{PlotView, Stale};
-use super::readout::{readouts, Readout, Readouts};
+use super::readout::{label_in, readouts, Readout, Readouts};
 use super::runner::Runner;
 use super::scene::Scene;
 use super::selection::{Layout, Selection};
@@ -41,6 +41,8 @@ pub struct Widget {
     pub(super) plots: Vec<PlotView>,
     /// How the canvases look.
     pub(super) theme: Theme,
+    /// The units readouts, plots and scene show.
+    pub(super) units: UnitSystem,
     /// The runs the plots show and how (the one copy every legend and panel is drawn from).
     pub(super) selection: Selection,
     /// The switch between panels and overlaid runs.
@@ -84,6 +86,7 @@ impl Widget {
             scene,
             plots,
             theme: Theme::light(),
+            units: UnitSystem::Natural,
             selection,
             layout_bar,
             dirty: true,
@@ -123,9 +126,8 @@ impl Widget {
             .min_by(|a, b| a.1.drawn_ms().total_cmp(&b.1.drawn_ms()))
             .map(|(i, _)| i);
         let view = self.runner.view();
-        let units = UnitSystem::Natural;
         self.scene
-            .draw(self.runner.runs(), view.tau, &self.theme, &units)?;
+            .draw(self.runner.runs(), view.tau, &self.theme, &self.units)?;
         for (i, plot) in self.plots.iter_mut().enumerate() {
             if all || !plot.is_history() || stalest == Some(i) {
                 plot.draw(
@@ -287,6 +289,24 @@ impl Widget {
         Ok(())
     }
 
+    /// Shows readouts, plots and the scene in the system called `system` ("natural" or "si"),
+    /// for a mass of `mass` kg on a spring of `k` N/m as typed (empty: 1; ignored when
+    /// natural). A bad value is an error saying what is allowed, and the units stay.
+    pub fn set_units(&mut self, system: &str, mass: &str, k: &str) -> Result<(), JsValue> {
+        let units = UnitSystem::parse(system, mass, k).map_err(js_error)?;
+        if units != self.units {
+            self.units = units;
+            for plot in &mut self.plots {
+                plot.units = units;
+                plot.reset();
+                plot.restyle();
+            }
+            self.show_labels()?;
+            self.dirty = true;
+        }
+        Ok(())
+    }
+
     /// The theme the canvases are drawn in.
     pub fn theme(&self) -> String {
         THEMES
@@ -324,6 +344,11 @@ impl Widget {
         self.plots.get(plot).map(|p| (p.kind(), p.asks()))
     }
 
+    /// The theme the canvases are drawn in, for export (`export.rs`).
+    pub(super) fn export_theme(&self) -> &Theme {
+        &self.theme
+    }
+
     /// The runs shown and how, for export.
     pub(super) fn export_selection(&self) -> &Selection {
         &self.selection
@@ -356,7 +381,7 @@ impl Widget {
     }
 
     fn show_readouts(&mut self) -> Result<(), JsValue> {
-        let next = readouts(self.runner.runs(), self.runner.view_tau());
+        let next = readouts(self.runner.runs(), self.runner.view_tau(), &self.units);
         for r in Readout::ALL {
             if next.text(r) != self.shown.text(r) {
                 find(&self.root, &format!("[data-readout=\"{}\"]", r.name()))?
@@ -364,6 +389,18 @@ impl Widget {
             }
         }
         self.shown = next;
+        Ok(())
+    }
+
+    /// Relabels the readouts whose label depends on the units (τ is t in seconds).
+    fn show_labels(&self) -> Result<(), JsValue> {
+        for r in Readout::ALL {
+            let value = find(&self.root, &format!("[data-readout=\"{}\"]", r.name()))?;
+            let label = value.previous_element_sibling();
+            if let Some(label) = label.filter(|l| l.tag_name().eq_ignore_ascii_case("dt")) {
+                label.set_text_content(Some(label_in(r, &self.units)));
+            }
+        }
         Ok(())
     }
 }

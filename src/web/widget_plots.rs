@@ -9,6 +9,7 @@ use wasm_bindgen::prelude::*;
 
 use crate::charts::AxisRange;
 
+use super::display_units::Dimension;
 use super::layout_bar::show_layout;
 use super::plot_nav::KeyEffect;
 use super::plots::{PlotView, Stale};
@@ -51,8 +52,20 @@ impl Widget {
     ) -> Option<(AxisRange, crate::charts::ZoomLimits)> {
         let p = self.plots.get(plot).filter(|p| p.kind().is_time_plot())?;
         let shown = p.shown_x(panel)?;
-        let limits = PlotView::limits(&self.runner.view(), self.runner.head_tau());
+        let limits = PlotView::limits(&self.runner.view(), self.runner.head_tau(), self.per_tau());
         Some((shown, limits))
+    }
+
+    /// Units of a time plot's x axis per unit of τ (1 nondimensionally, t0 in seconds in SI).
+    fn per_tau(&self) -> f64 {
+        self.units.factor(Dimension::Time)
+    }
+
+    /// Moves the playback cursor to the time `shown` on a time plot's axis (paused, as the
+    /// scrub slider does).
+    fn seek_shown(&mut self, shown: f64) {
+        let tau = shown / self.per_tau();
+        self.seek(tau);
     }
 
     /// Moves the playback cursor to time `tau` (paused, as the scrub slider does).
@@ -155,7 +168,7 @@ impl Widget {
         {
             return false;
         }
-        self.seek(tau);
+        self.seek_shown(tau);
         if let Some(p) = self.plots.get_mut(plot) {
             p.nav.hover = Some(tau);
         }
@@ -247,7 +260,7 @@ impl Widget {
         let Some((shown, limits)) = self.time_range(plot, panel) else {
             return false;
         };
-        let cursor = self.runner.view_tau();
+        let cursor = self.runner.view_tau() * self.per_tau();
         let p = &mut self.plots[plot];
         let before = p.nav.zoom_x;
         match p.nav.key(key, shift, shown, cursor, &limits) {
@@ -260,8 +273,8 @@ impl Widget {
                 }
                 true
             }
-            KeyEffect::Seek(tau) => {
-                self.seek(tau);
+            KeyEffect::Seek(shown) => {
+                self.seek_shown(shown);
                 true
             }
         }

@@ -1,5 +1,6 @@
 // Export (issue 5, point 4): the run as CSV with the columns of `springs simulate`, each plot as
-// PNG and as SVG (plotters' SVG backend, the chart code of the canvas), as downloads.
+// PNG and as SVG (plotters' SVG backend, the chart code of the canvas), as downloads; the PNG at
+// least twice the plot's CSS size, or the screen's devicePixelRatio when higher (issue 10, point 7).
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
 import { readFile } from 'node:fs/promises';
@@ -15,8 +16,8 @@ async function downloadOf(page, selector) {
   return { name: download.suggestedFilename(), bytes: await readFile(path) };
 }
 
-async function openChapter(chapter, query = '') {
-  const opened = await openPage(site.browser, `${site.origin}/?chapter=${chapter}${query}`);
+async function openChapter(chapter, query = '', deviceScaleFactor = 1) {
+  const opened = await openPage(site.browser, `${site.origin}/?chapter=${chapter}${query}`, { deviceScaleFactor });
   await waitReady(opened.page);
   await opened.page.waitForTimeout(400); // a few frames of the run
   return opened;
@@ -51,17 +52,48 @@ test('CSV of a one-mass chapter, with a choice of run when the widget runs sever
   await context.close();
 });
 
-test('each plot downloads as a PNG of its canvas and as an SVG drawn by the chart code', async () => {
+const PNG_SIGNATURE = [0x89, 0x50, 0x4e, 0x47, 0x0d, 0x0a, 0x1a, 0x0a];
+
+for (const [dpr, scale] of [[1, 2], [2, 2], [3, 3]]) {
+  test(`at devicePixelRatio ${dpr} a plot's PNG is ${scale}x its CSS size`, async () => {
+    const { page, problems, context } = await openChapter('2', '', dpr);
+    const png = await downloadOf(page, '[data-widget="2"] [data-export="png"][data-plot="0"]');
+    assert.equal(png.name, 'relativistic-springs-ch2-position.png');
+    assert.deepEqual([...png.bytes.subarray(0, 8)], PNG_SIGNATURE, 'PNG signature');
+    const [width, height] = [png.bytes.readUInt32BE(16), png.bytes.readUInt32BE(20)];
+    const css = await page.$eval('[data-widget="2"] .plots figure canvas', (c) => c.getBoundingClientRect().toJSON());
+    assert.equal(width, Math.round(css.width * scale), `PNG width ${width} for ${css.width} CSS px`);
+    assert.equal(height, Math.round(css.height * scale), `PNG height ${height} for ${css.height} CSS px`);
+    assert.ok(png.bytes.length > 5000, `${png.bytes.length} bytes`);
+    assert.deepEqual(problems, []);
+    await context.close();
+  });
+}
+
+test('a PNG is drawn in the page theme, on its background', async () => {
+  const { page, problems, context } = await openChapter('2', '&theme=dark');
+  const corner = await page.evaluate(() => {
+    const canvas = document.createElement('canvas');
+    window.relativisticSprings.widget('2').export_png(0, canvas, 400, 250);
+    return [canvas.width, canvas.height, ...canvas.getContext('2d').getImageData(1, 1, 1, 1).data];
+  });
+  // The dark theme's background, rgb(24, 26, 31) (charts::Theme::dark), fully opaque.
+  assert.deepEqual(corner, [800, 500, 24, 26, 31, 255]);
+  const refused = await page.evaluate(() => {
+    try {
+      window.relativisticSprings.widget('2').export_png(0, document.createElement('canvas'), 9000, 250);
+      return 'drawn';
+    } catch (e) { return e.message; }
+  });
+  assert.match(refused, /each side must be from 1 to 8192 pixels/);
+  assert.deepEqual(problems, []);
+  await context.close();
+});
+
+test('each plot downloads as a PNG and as an SVG drawn by the chart code', async () => {
   const { page, problems, context } = await openChapter('2');
   const plots = await page.$$('[data-widget="2"] .plots figure');
   assert.ok(plots.length >= 4, `${plots.length} plots`);
-  const png = await downloadOf(page, '[data-widget="2"] [data-export="png"][data-plot="0"]');
-  assert.equal(png.name, 'relativistic-springs-ch2-position.png');
-  assert.deepEqual([...png.bytes.subarray(0, 8)], [0x89, 0x50, 0x4e, 0x47, 0x0d, 0x0a, 0x1a, 0x0a], 'PNG signature');
-  const width = png.bytes.readUInt32BE(16);
-  const canvasWidth = await page.$eval('[data-widget="2"] .plots figure canvas', (c) => c.width);
-  assert.equal(width, canvasWidth, 'the PNG has the canvas backing-store size');
-  assert.ok(png.bytes.length > 2000, `${png.bytes.length} bytes`);
 
   for (let i = 0; i < plots.length; i += 1) {
     const svg = await downloadOf(page, `[data-widget="2"] [data-export="svg"][data-plot="${i}"]`);

@@ -37,8 +37,8 @@ export async function startSite(dir = 'dist', prefix = '/') {
  * Opens `url` in a new page and returns it with `problems`: every console error or warning,
  * page error and off-origin request seen so far. Any request to another host is aborted.
  */
-export async function openPage(browser, url, { viewport = { width: 1200, height: 900 }, origin } = {}) {
-  const context = await browser.newContext({ viewport });
+export async function openPage(browser, url, { viewport = { width: 1200, height: 900 }, origin, deviceScaleFactor = 1 } = {}) {
+  const context = await browser.newContext({ viewport, deviceScaleFactor });
   const page = await context.newPage();
   const problems = [];
   const home = origin ?? new URL(url).origin;

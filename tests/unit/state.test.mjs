@@ -18,6 +18,7 @@ const PAGE = {
     chapter('closing', 'Closing')],
   settings: [{ name: 'preset', input: 'preset-buttons' }, { name: 'a', input: 'number' }],
   themes: ['light', 'dark', 'projector'],
+  units: ['natural', 'si'],
   maxValueChars: 64,
 };
 const CH2 = PAGE.chapters[2];
@@ -46,9 +47,9 @@ function fakeWidget() {
 test('a query string is read into chapter, embed flag and values', () => {
   const s = parseQuery('?chapter=2&a=0.05&dt=0.005&method=thesis&embed=1', PAGE);
   assert.deepEqual(s, {
-    chapter: '2', embed: true, theme: null, values: { a: '0.05', dt: '0.005', method: 'thesis' }, ignored: [], unknownChapter: null,
+    chapter: '2', embed: true, theme: null, units: null, values: { a: '0.05', dt: '0.005', method: 'thesis' }, ignored: [], unknownChapter: null,
   });
-  assert.deepEqual(parseQuery('', PAGE), { chapter: 'intro', embed: false, theme: null, values: {}, ignored: [], unknownChapter: null });
+  assert.deepEqual(parseQuery('', PAGE), { chapter: 'intro', embed: false, theme: null, units: null, values: {}, ignored: [], unknownChapter: null });
 });
 
 test('a link may ask for a theme; an unknown one is ignored with a reason and round-trips out', () => {
@@ -60,6 +61,23 @@ test('a link may ask for a theme; an unknown one is ignored with a reason and ro
   assert.match(s.ignored[0].reason, /must be one of light, dark, projector/);
   assert.equal(toQuery({ chapter: '1', embed: false, theme: 'dark', values: { a: '2' } }), '?chapter=1&a=2&theme=dark');
   assert.equal(widgetState('2', fakeWidget(), false, 'dark').theme, 'dark');
+});
+
+test('a link may ask for SI units with a mass and a spring constant, in any order', () => {
+  const si = { system: 'si', mass: '2', k: '0.5' };
+  assert.deepEqual(parseQuery('?chapter=1&units=si&mass=2&k=0.5', PAGE).units, si);
+  assert.deepEqual(parseQuery('?k=0.5&mass=2&units=si', PAGE).units, si, 'order does not matter');
+  assert.deepEqual(parseQuery('?units=si', PAGE).units, { system: 'si', mass: '', k: '' });
+  const s = parseQuery('?units=imperial&mass=2&a=1', PAGE);
+  assert.deepEqual(s.units, { system: 'natural', mass: '2', k: '' });
+  assert.deepEqual(s.values, { a: '1' }, 'units, mass and k are the page\'s, not widget settings');
+  assert.deepEqual(s.ignored.map((i) => [i.name, i.value]), [['units', 'imperial']]);
+  assert.match(s.ignored[0].reason, /must be one of natural, si; showing nondimensional values/);
+  const state = { chapter: '1', embed: false, theme: null, values: { a: '2' } };
+  assert.equal(toQuery({ ...state, units: si }), '?chapter=1&a=2&units=si&mass=2&k=0.5');
+  assert.equal(toQuery({ ...state, units: { system: 'si', mass: '', k: '' } }), '?chapter=1&a=2&units=si');
+  assert.equal(toQuery({ ...state, units: { system: 'natural', mass: '2', k: '' } }), '?chapter=1&a=2');
+  assert.deepEqual(parseQuery(toQuery({ ...state, units: si }), PAGE).units, si, 'round trip');
 });
 
 test('an unknown chapter, a bad embed flag, a repeated or overlong value are ignored with a reason', () => {
