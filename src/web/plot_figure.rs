@@ -190,6 +190,39 @@ mod tests {
     }
 
     #[test]
+    fn a_time_zoom_is_in_the_units_shown_and_asks_the_runs_for_tau() {
+        use crate::analysis::units::{Units, SPEED_OF_LIGHT};
+        use crate::web::selection::all;
+        let runner = Runner::new(Settings::new(Chapter::Intro).runs(), 2000).expect("runs");
+        // 4 kg on 1 N/m: t0 = 2 s, so seconds 2 to 4 are τ 1 to 2.
+        let ask = PanelAsk {
+            zoom_x: Some((2.0, 4.0)),
+            units: UnitSystem::Si(Units::new(4.0, 1.0).expect("valid units")),
+            ..PanelAsk::default()
+        };
+        let pf = panel_figure(
+            PlotKind::Position,
+            &all(runner.runs()),
+            &runner.view(),
+            &ask,
+        );
+        assert_eq!(pf.fig.x_range, Some((2.0, 4.0)));
+        let xs: Vec<f64> = pf.fig.series[0].points.iter().map(|p| p.0).collect();
+        assert!(xs.len() > 10, "the window holds data: {}", xs.len());
+        // The runs are asked from τ = 1 (the chart clips what lies past the zoom's end).
+        assert!((xs[0] - 2.0).abs() < 0.03, "starts at 2 s: {}", xs[0]);
+        assert!(xs.iter().all(|x| *x >= 1.97), "nothing before the window");
+        // x = a cos τ classically: its value at 2 s (τ = 1) is a cos 1 × x0, x0 = 2 c metres.
+        let a = runner.runs()[0].params().a;
+        let first = pf.fig.series[0].points[0];
+        let exact = a * (first.0 / 2.0).cos() * 2.0 * SPEED_OF_LIGHT;
+        assert!(
+            (first.1 - exact).abs() < 1e-3 * 2.0 * SPEED_OF_LIGHT,
+            "{first:?} against {exact}"
+        );
+    }
+
+    #[test]
     fn overlaid_runs_of_figure_2_2_clip_the_runaway_run_and_fit_the_others() {
         let r = fig22();
         let sel = Selection::new(3, Layout::Overlay);
