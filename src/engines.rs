@@ -2,7 +2,7 @@
 //! table in [`crate::steppers`]), set up at the release.
 
 use crate::error::SpringsError;
-use crate::models::{Classical, Combined, Delayed, OneMass, Relativistic, TwoMass};
+use crate::models::{Classical, Combined, Delayed, OneMass, Relativistic, TwoMassModel};
 use crate::params::{Method, Model, Params};
 use crate::steppers::adaptive_retarded::{AdaptiveRetarded, Spring, TWO_MASS_TOLERANCE};
 use crate::steppers::bisect_while::NeighbourCheck;
@@ -29,12 +29,12 @@ pub fn build_engine(params: &Params) -> Result<Box<dyn Engine>, SpringsError> {
             };
             one_mass(model, method, (a, v), dt, tol, true)
         }
-        Model::Delayed => two_mass(Delayed, params, method),
+        Model::Delayed => two_mass(TwoMassModel::Delayed(Delayed), params, method),
         Model::Combined => {
             let combined = Combined {
                 stiffness: params.stiffness,
             };
-            two_mass(combined, params, method)
+            two_mass(TwoMassModel::Combined(combined), params, method)
         }
         Model::Chain => {
             let chain = params.chain().ok_or_else(|| {
@@ -52,11 +52,8 @@ pub fn build_engine(params: &Params) -> Result<Box<dyn Engine>, SpringsError> {
     Ok(engine)
 }
 
-fn two_mass<M: TwoMass + Copy + 'static>(
-    model: M,
-    params: &Params,
-    method: Method,
-) -> Box<dyn Engine> {
+/// The engine of a delayed or combined run: one compiled engine per scheme for both models.
+fn two_mass(model: TwoMassModel, params: &Params, method: Method) -> Box<dyn Engine> {
     let m1 = (params.a, params.v1);
     let m2 = (params.release_x2(), params.v2);
     let (dt, length, before) = (params.dt, params.length, params.pre_history());

@@ -6,11 +6,13 @@ pub mod classical;
 pub mod combined;
 pub mod delayed;
 pub mod relativistic;
+pub mod two_mass_model;
 
 pub use classical::Classical;
 pub use combined::Combined;
 pub use delayed::Delayed;
 pub use relativistic::Relativistic;
+pub use two_mass_model::TwoMassModel;
 
 /// gamma = sqrt(1 + p^2) for a unit mass with momentum p (c = 1).
 #[inline]
