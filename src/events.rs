@@ -248,11 +248,17 @@ pub fn summary(events: &[Event], until: f64) -> Vec<(Event, usize)> {
 pub fn summary_sentences(events: &[Event], until: f64) -> Vec<String> {
     summary(events, until)
         .into_iter()
-        .map(|(e, count)| match count {
-            1 => e.sentence(),
-            n => format!("{} This happened {n} times.", e.sentence()),
-        })
+        .map(|(e, count)| counted_sentence(&e, count))
         .collect()
+}
+
+/// The sentence of the first event of a kind, and how often its kind happened when more than
+/// once (as [`summary`] counts).
+pub fn counted_sentence(first: &Event, count: usize) -> String {
+    match count {
+        1 => first.sentence(),
+        n => format!("{} This happened {n} times.", first.sentence()),
+    }
 }
 
 #[cfg(test)]

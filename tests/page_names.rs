@@ -116,7 +116,11 @@ fn the_page_scripts_name_no_chapter_setting_readout_or_plot() {
     // One-letter names ("a", "1") are too common as strings to be told apart.
     names.retain(|n| n.len() > 1);
     // Strings that are the same word for something else: an HTML element, a CSS class.
-    let other_meaning = [("controls.js", "\"dt\""), ("controls.js", "\"warning\"")];
+    let other_meaning = [
+        ("controls.js", "\"dt\""),
+        ("controls.js", "\"warning\""),
+        ("readouts.js", "\"dt\""),
+    ];
     let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("www");
     let mut found = Vec::new();
     for entry in std::fs::read_dir(&dir).expect("www/") {

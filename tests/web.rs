@@ -4,7 +4,7 @@
 #![cfg(target_arch = "wasm32")]
 
 use relativistic_springs::web::Widget;
-use wasm_bindgen::JsCast;
+use wasm_bindgen::{JsCast, JsValue};
 use wasm_bindgen_test::*;
 use web_sys::{CanvasRenderingContext2d, HtmlCanvasElement, HtmlElement};
 
@@ -23,11 +23,7 @@ fn root() -> HtmlElement {
     root.set_inner_html(
         r#"<style>.plots canvas { display: block; width: 640px; height: 260px; }</style>
            <canvas class="scene" style="display:block;width:640px;height:150px"></canvas>
-           <div class="plots" style="width:640px"></div>
-           <span data-readout="tau"></span><span data-readout="steps"></span>
-           <span data-readout="energy"></span><span data-readout="denergy"></span>
-           <span data-readout="period"></span><span data-readout="exact"></span>
-           <span data-readout="vmax"></span><span data-readout="warning"></span>"#,
+           <div class="plots" style="width:640px"></div>"#,
     );
     document
         .body()
@@ -62,11 +58,27 @@ fn canvases(root: &HtmlElement) -> Vec<HtmlCanvasElement> {
         .collect()
 }
 
-fn text(root: &HtmlElement, readout: &str) -> String {
-    root.query_selector(&format!("[data-readout=\"{readout}\"]"))
-        .ok()
-        .flatten()
-        .and_then(|e| e.text_content())
+/// The widget's snapshot, parsed as the page parses it.
+fn state(widget: &Widget) -> JsValue {
+    js_sys::JSON::parse(&widget.snapshot()).expect("the snapshot is JSON")
+}
+
+/// A field of a parsed snapshot, by a path of keys and indices ("readouts.rows.0.0").
+fn at(state: &JsValue, path: &str) -> JsValue {
+    path.split('.').fold(state.clone(), |v, key| {
+        js_sys::Reflect::get(&v, &JsValue::from_str(key)).unwrap_or(JsValue::UNDEFINED)
+    })
+}
+
+/// The text of readout `name` of run `run` in a snapshot.
+fn readout(state: &JsValue, run: usize, name: &str) -> String {
+    let columns = js_sys::Array::from(&at(state, "readouts.columns"));
+    let i = columns
+        .iter()
+        .position(|c| at(&c, "name").as_string().as_deref() == Some(name))
+        .expect(name);
+    at(state, &format!("readouts.rows.{run}.{i}"))
+        .as_string()
         .unwrap_or_default()
 }
 
@@ -76,7 +88,7 @@ fn every_chapter_builds_and_draws_its_scene_and_plots() {
         let root = root();
         let mut widget = Widget::new(chapter, root.clone()).expect("widget");
         widget.frame(0.0).expect("first frame");
-        assert_eq!(text(&root, "tau"), "0.000");
+        assert_eq!(readout(&state(&widget), 0, "tau"), "0.000");
         widget.advance(400); // enough recorded for every plot (a spectrum needs 16 rows)
         widget.frame(16.0).expect("a frame");
         let all = canvases(&root);
@@ -126,9 +138,21 @@ fn bad_parameters_are_rejected_with_a_message_and_the_run_goes_on() {
     let mut widget = Widget::new("1", root.clone()).expect("widget");
     widget.advance(100);
     for (name, value, expect) in [
-        ("a", "abc", "a = \"abc\""),
-        ("dt", "0", "dt = 0"),
-        ("a", "NaN", "a = \"NaN\""),
+        (
+            "a",
+            "abc",
+            "Amplitude a must be a number from −20 to 20; “abc” is not a number.",
+        ),
+        (
+            "dt",
+            "0",
+            "Time step dτ must be a number from 0.00001 to 0.1, not 0.",
+        ),
+        (
+            "a",
+            "NaN",
+            "Amplitude a must be a number from −20 to 20; “NaN” is not a finite number.",
+        ),
     ] {
         let Err(err) = widget.set_param(name, value) else {
             panic!("{name} = {value} was accepted");
@@ -142,7 +166,7 @@ fn bad_parameters_are_rejected_with_a_message_and_the_run_goes_on() {
         "the last good run was not restarted"
     );
     widget.frame(0.0).expect("frame");
-    assert!(text(&root, "steps").parse::<u64>().is_ok());
+    assert!(readout(&state(&widget), 0, "tau").parse::<f64>().is_ok());
 }
 
 #[wasm_bindgen_test]

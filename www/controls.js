@@ -1,8 +1,12 @@
-// DOM controls of one chapter's widget: buttons, parameter fields, presets, readouts.
-// The fields, the speed slider and the readouts are built from the page description (Rust's
+// DOM controls of one chapter's widget: buttons, parameter fields, presets, readouts, events.
+// The fields and the speed slider are built from the page description (Rust's
 // page_description(): names, labels, kinds of control, slider ranges), so this file names none
 // of them. Every value goes to the widget as the string the reader typed; the widget validates
 // it and either takes it or returns an error whose message is shown beside the control.
+// Everything a control shows (the play button's label, the scrub thumb, each field's value,
+// the presets, the note, the readouts, the events) is drawn by render() from the widget's one
+// snapshot (widget.snapshot(), JSON), so no control keeps a state of its own.
+import { renderEvents, renderReadouts } from "./readouts.js";
 
 function el(tag, attrs = {}, children = []) {
   const node = document.createElement(tag);
@@ -40,13 +44,14 @@ function field(setting) {
 /** A setting on a log slider (the playback speed): label, unit, slider and the value shown. */
 function logSlider(setting) {
   const { name, label, unit } = setting;
-  const input = el("input", { type: "range", "data-param": name, ...rangeAttrs(setting.slider), "data-log": "1", "aria-describedby": "" });
+  const input = el("input", { type: "range", "data-param": name, ...rangeAttrs(setting.slider), "data-log": "1" });
   return el("label", { class: "field speed" }, [`${label} `, el("span", { class: "unit", text: unit }), "\n", input, el("output", { "data-value-of": name })]);
 }
 
 /**
- * Builds the widget's settings controls and readouts in `root` (a copy of the page's widget
- * template) for `chapter`, its entry in the page description `page`.
+ * Builds the widget's settings controls in `root` (a copy of the page's widget template) for
+ * `chapter`, its entry in the page description `page`. The readouts, events, presets and the
+ * note are drawn from the widget's snapshot by render().
  */
 export function buildControls(root, chapter, page) {
   const settings = new Map(page.settings.map((s) => [s.name, s]));
@@ -57,12 +62,6 @@ export function buildControls(root, chapter, page) {
     const setting = settings.get(name);
     if (setting.input === "log-slider") transport.append(logSlider(setting));
   }
-  const list = root.querySelector(".readouts");
-  for (const readout of page.readouts) {
-    const value = el("dd", { "data-readout": readout.name, text: readout.initial });
-    if (readout.label) list.append(el("div", {}, [el("dt", { text: readout.label }), value]));
-    else list.after(el("p", { class: "warning", "data-readout": readout.name, role: "status", text: readout.initial }));
-  }
 }
 
 /** Shows `message` beside the control named `name` (empty message clears it). */
@@ -71,6 +70,10 @@ function showError(root, name, message) {
   const input = root.querySelector(`[data-param="${name}"]`);
   if (slot) slot.textContent = message;
   if (input) input.setAttribute("aria-invalid", message ? "true" : "false");
+}
+
+function clearErrors(root) {
+  for (const input of root.querySelectorAll("[data-param]")) showError(root, input.dataset.param, "");
 }
 
 /** Tries to set one parameter; returns true when the widget accepted it. */
@@ -85,86 +88,119 @@ export function applyValue(root, widget, name, value) {
   }
 }
 
-/** Copies the widget's current values into the controls (after a preset, a reset or a URL). */
-export function refreshControls(root, widget) {
+function setText(node, text) {
+  if (node && node.textContent !== text) node.textContent = text;
+}
+
+/** The preset buttons, rebuilt only when the chapter's list changes (never, in practice). */
+function renderPresets(root, state) {
+  const box = root.querySelector(".presets");
+  const key = state.presets.map((p) => `${p.id}/${p.method}`).join(" ");
+  if (box.dataset.key !== key) {
+    box.dataset.key = key;
+    box.replaceChildren(...state.presets.map((p) => el("button", {
+      type: "button", "data-preset": p.id, "data-method": p.method, "aria-label": p.name,
+      class: p.label === p.name ? "preset-main" : "preset-main companion", text: p.label,
+    })));
+  }
+  state.presets.forEach((p, i) => box.children[i].setAttribute("aria-pressed", String(p.pressed)));
+}
+
+/** Every field shows the value in use (a field holding a refused value the reader typed keeps it, with its message). */
+function renderValues(root, state) {
   for (const input of root.querySelectorAll("[data-param]")) {
-    if (input.getAttribute("aria-invalid") === "true") continue;
     const name = input.dataset.param;
-    const value = widget.param(name);
-    if (input.dataset.log) input.value = String(Math.log10(Number(value)));
-    else input.value = value;
+    const value = state.values[name];
+    if (value === undefined || input.getAttribute("aria-invalid") === "true") continue;
+    if (input.dataset.log) {
+      const exponent = String(Math.log10(Number(value)));
+      if (document.activeElement !== input) input.value = exponent;
+      input.setAttribute("aria-valuetext", state.speedText);
+    } else if (input.value !== value && document.activeElement !== input) {
+      input.value = value;
+    }
     const slider = root.querySelector(`[data-slider="${name}"]`);
-    if (slider) slider.value = value;
+    if (slider && document.activeElement !== slider) slider.value = value;
   }
-  for (const shown of root.querySelectorAll("[data-value-of]")) shown.textContent = widget.param(shown.dataset.valueOf);
-  root.querySelector('[data-show="note"]').textContent = widget.note();
-  const preset = widget.preset();
-  for (const button of root.querySelectorAll("[data-preset]")) {
-    button.setAttribute("aria-pressed", String(button.dataset.preset === preset));
-  }
-  syncPlayButton(root, widget);
+  for (const shown of root.querySelectorAll("[data-value-of]")) setText(shown, state.values[shown.dataset.valueOf] ?? "");
 }
 
-/** Keeps the play button's label and pressed state in step with the widget. */
-export function syncPlayButton(root, widget) {
-  const button = root.querySelector('[data-action="play"]');
-  const playing = widget.playing();
-  button.textContent = playing ? "Pause" : "Play";
-  button.setAttribute("aria-pressed", String(playing));
+/**
+ * Draws every control of the widget in `root` from its snapshot, if it changed since the
+ * last drawing (or always, with `force`). Returns the snapshot drawn, or null.
+ */
+export function render(root, widget, force = false) {
+  const version = widget.snapshot_version();
+  if (!force && root.dataset.version === String(version)) return null;
+  root.dataset.version = String(version);
+  const state = JSON.parse(widget.snapshot());
+  const play = root.querySelector('[data-action="play"]');
+  setText(play, state.play);
+  play.removeAttribute("aria-pressed"); // its label says what it does
+  const scrub = root.querySelector('[data-action="scrub"]');
+  scrub.max = String(Math.max(1, state.rows - 1));
+  scrub.value = String(state.row);
+  scrub.setAttribute("aria-valuetext", `τ = ${state.tau.toFixed(3)}`);
+  renderValues(root, state);
+  renderPresets(root, state);
+  setText(root.querySelector('[data-show="note"]'), state.note);
+  renderReadouts(root.querySelector(".readouts"), state);
+  renderEvents(root.querySelector(".events"), state);
+  root.dispatchEvent(new CustomEvent("snapshot", { detail: state }));
+  return state;
 }
 
-function runAction(root, widget, action, onChange) {
-  if (action === "play") widget.set_playing(!widget.playing());
+function runAction(root, widget, action) {
+  if (action === "play") widget.press_play();
   else if (action === "back") widget.step_back();
   else if (action === "step") widget.step();
   else if (action === "frame") widget.one_frame();
-  else if (action === "reset") widget.reset();
-  refreshControls(root, widget);
-  onChange();
+  else if (action === "reset") {
+    widget.reset();
+    clearErrors(root);
+  }
 }
 
-/** Fills the widget's template copy and wires every control; `onChange` runs after each change. */
+/** Wires every control of the widget in `root`; `onChange` runs after each change. */
 export function wireControls(root, widget, onChange) {
-  const presets = root.querySelector(".presets");
-  for (const [id, label] of widget.presets()) {
-    const button = document.createElement("button");
-    button.type = "button";
-    button.dataset.preset = id;
-    button.textContent = label;
-    presets.append(button);
-  }
+  const done = () => {
+    render(root, widget);
+    onChange();
+  };
   root.addEventListener("click", (event) => {
     const button = event.target.closest("button");
     if (!button || !root.contains(button)) return;
-    if (button.dataset.action) runAction(root, widget, button.dataset.action, onChange);
-    if (button.dataset.preset) {
-      widget.load_preset(button.dataset.preset);
-      for (const input of root.querySelectorAll("[data-param]")) showError(root, input.dataset.param, "");
-      refreshControls(root, widget);
-      onChange();
-    }
+    if (button.dataset.action) runAction(root, widget, button.dataset.action);
+    else if (button.dataset.preset) {
+      widget.load_preset_with(button.dataset.preset, button.dataset.method);
+      clearErrors(root);
+    } else if (button.dataset.seek) widget.seek(Number(button.dataset.seek));
+    else return;
+    done();
   });
   root.addEventListener("change", (event) => {
     const input = event.target;
     if (!input.dataset.param) return;
     const value = input.dataset.log ? String(10 ** Number(input.value)) : input.value;
-    if (applyValue(root, widget, input.dataset.param, value)) refreshControls(root, widget);
-    onChange();
+    applyValue(root, widget, input.dataset.param, value);
+    done();
   });
   root.addEventListener("input", (event) => {
     const input = event.target;
     if (input.dataset.slider) {
       const name = input.dataset.slider;
       root.querySelector(`[data-param="${name}"]`).value = input.value;
-      if (applyValue(root, widget, name, input.value)) refreshControls(root, widget);
-      onChange();
+      applyValue(root, widget, name, input.value);
+      done();
     } else if (input.dataset.action === "scrub") {
-      widget.scrub(Number(input.value) / Number(input.max));
-      syncPlayButton(root, widget);
+      widget.scrub_row(Number(input.value));
+      render(root, widget);
     } else if (input.dataset.log) {
       const shown = root.querySelector(`[data-value-of="${input.dataset.param}"]`);
-      if (shown) shown.textContent = (10 ** Number(input.value)).toPrecision(2);
+      const speed = (10 ** Number(input.value)).toPrecision(2);
+      if (shown) shown.textContent = speed;
+      input.setAttribute("aria-valuetext", `${Number(speed)} τ per second`);
     }
   });
-  refreshControls(root, widget);
+  render(root, widget, true);
 }

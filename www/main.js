@@ -5,7 +5,7 @@ import init, { Widget, core_steps_per_second, page_description } from "../pkg/re
 import { chapterIds, parseQuery, restoreValues, toQuery, widgetState } from "./state.js";
 import { startEmbed } from "./embed.js";
 import { attachShare, menuChoices, showIgnored } from "./share.js";
-import { applyValue, buildControls, refreshControls, syncPlayButton, wireControls } from "./controls.js";
+import { buildControls, render, wireControls } from "./controls.js";
 import { startTheme, themeInEffect, themeMenu } from "./theme.js";
 import { applyUnits, startUnits, unitsMenu } from "./units.js";
 import { wirePlots } from "./plots.js";
@@ -51,18 +51,18 @@ function ensureWidget(chapter, values) {
   applyUnits(widget, units.current());
   const entry = { widget, root };
   widgets.set(chapter, entry);
+  // What a link asked for and the widget refused is listed in the note (showIgnored): each
+  // field keeps showing the value in use.
   const ignored = [...linkIgnored.splice(0), ...restoreValues(widget, values, described, page, menuChoices(root))];
-  for (const item of ignored) if (item.control) applyValue(root, widget, item.name, item.value); // shows why beside it
   wireControls(root, widget, () => updateUrl("replace"));
   wirePlots(root, widget, () => {
-    refreshControls(root, widget);
-    showScrub(root, widget);
+    render(root, widget); // a plot may have moved the cursor
     updateUrl("replace");
   });
   attachShare(root, widget, described, () => widgetState(chapter, widget, embedded, theme.asked(), units.current()), embedded);
   showIgnored(root, ignored);
   if (!reducedMotion) widget.set_playing(true);
-  syncPlayButton(root, widget);
+  render(root, widget);
   return entry;
 }
 
@@ -125,7 +125,7 @@ function showChapter(chapter, values, mode) {
   if (active && active !== chapter && widgets.get(active)) {
     const { widget, root } = widgets.get(active);
     widget.set_playing(false);
-    syncPlayButton(root, widget);
+    render(root, widget);
   }
   active = chapter;
   ensureWidget(chapter, values);
@@ -133,17 +133,12 @@ function showChapter(chapter, values, mode) {
 }
 
 /** Puts the scrub slider's thumb where the widget's cursor is. */
-function showScrub(root, widget) {
-  const scrub = root.querySelector('[data-action="scrub"]');
-  if (document.activeElement !== scrub) scrub.value = String(Math.round(widget.scrub_position() * Number(scrub.max)));
-}
-
 function loop(now) {
   if (widgets.get(active)) {
     const { widget, root } = widgets.get(active);
     try {
       widget.frame(now);
-      if (widget.playing()) showScrub(root, widget);
+      render(root, widget);
     } catch (error) {
       reportFailure(error);
       return; // a failed frame stops the loop instead of throwing sixty times a second
@@ -164,12 +159,12 @@ function onKey(event) {
   if (!widgets.get(active) || event.altKey || event.ctrlKey || event.metaKey) return;
   if (ownsKey(event.target, event.key)) return;
   const { widget, root } = widgets.get(active);
-  if (event.key === " ") widget.set_playing(!widget.playing());
+  if (event.key === " ") widget.press_play();
   else if (event.key === "ArrowRight") widget.step();
   else if (event.key === "ArrowLeft") widget.step_back();
   else return;
   event.preventDefault();
-  refreshControls(root, widget);
+  render(root, widget);
 }
 
 function onVisibility() {
@@ -182,7 +177,7 @@ function onVisibility() {
     widget.set_playing(true); // the widget resyncs its clock: no catch-up burst
     resumeOnVisible = false;
   }
-  syncPlayButton(root, widget);
+  render(root, widget);
 }
 
 /** The chapters' links, from the page description. */

@@ -35,7 +35,7 @@ export function menuChoices(root) {
 export function showIgnored(root, ignored) {
   root.querySelector(".url-note")?.remove();
   if (!ignored.length) return;
-  const list = el("ul", {}, ignored.map((item) => el("li", { text: describeIgnored(item) })));
+  const list = el("ul", {}, ignored.map((item) => el("li", { "data-ignored": item.name, text: describeIgnored(item) })));
   const close = el("button", { type: "button", class: "url-note-close", text: "Dismiss" });
   const note = el("div", { class: "url-note", role: "status" }, [
     el("p", { text: ignored.length === 1 ? "One setting in the link was ignored:" : `${ignored.length} settings in the link were ignored:` }),
@@ -64,11 +64,17 @@ async function offer(bar, field, text, what) {
   say(bar, copied ? `${what} copied to the clipboard.` : `Select and copy the ${what.toLowerCase()} below.`);
 }
 
-function runPicker(widget) {
-  const labels = widget.export_run_labels();
-  if (labels.length < 2) return null;
-  return el("select", { "data-share": "run", "aria-label": "Run to export as CSV" },
-    labels.map((label, i) => el("option", { value: String(i), text: label })));
+/** The menu of runs to export: exactly the runs shown, refilled whenever they change. */
+function runPicker() {
+  return el("select", { "data-share": "run", "aria-label": "Run to export as CSV" });
+}
+
+function fillPicker(picker, labels) {
+  const now = [...picker.options].map((o) => o.textContent);
+  if (now.length === labels.length && now.every((t, i) => t === labels[i])) return;
+  const keep = Math.min(Number(picker.value) || 0, labels.length - 1);
+  picker.replaceChildren(...labels.map((label, i) => el("option", { value: String(i), text: label })));
+  picker.value = String(Math.max(0, keep));
 }
 
 function buildBar(embedded) {
@@ -128,8 +134,11 @@ function addPlotButtons(root, widget, chapter) {
  */
 export function attachShare(root, widget, chapter, current, embedded = false) {
   const bar = buildBar(embedded);
-  const picker = runPicker(widget);
-  if (picker) bar.querySelector('[data-share="csv"]').before(picker);
+  const picker = runPicker();
+  bar.querySelector('[data-share="csv"]').before(picker);
+  fillPicker(picker, widget.export_run_labels());
+  // The widget's snapshot names the runs shown (controls.js render announces each new one).
+  root.addEventListener("snapshot", (event) => fillPicker(picker, event.detail.runs.map((r) => r.label)));
   const controls = root.querySelector(".controls");
   if (controls) controls.after(bar);
   else root.append(bar);
@@ -153,7 +162,7 @@ export function attachShare(root, widget, chapter, current, embedded = false) {
       const hosted = !document.documentElement.hasAttribute("data-single-file");
       offer(bar, bar.querySelector('[data-share-field="embed"]'), embedSnippet(linkTo(state), height, title, hosted), "Embed snippet");
     } else if (action === "csv") {
-      const run = picker ? Number(picker.value) : 0;
+      const run = Number(picker.value) || 0;
       const labels = widget.export_run_labels();
       download(csvBlob(widget, run), fileName(chapter, labels.length > 1 ? labels[run] : "run", "csv"));
     }

@@ -138,7 +138,8 @@ export function restoreValues(widget, values, chapter, page, offered = () => nul
       widget.set_param(name, value);
     } catch (err) {
       const reason = String(err && err.message ? err.message : err);
-      ignored.push({ ...ignoredItem(name, value, reason), control: !presets.has(name) });
+      // The widget's refusal is a whole sentence about the field (what was wrong, what is allowed).
+      ignored.push({ ...ignoredItem(name, value, reason), control: !presets.has(name), sentence: true });
     }
   }
   return ignored;
@@ -147,7 +148,7 @@ export function restoreValues(widget, values, chapter, page, offered = () => nul
 /** One line of text for an ignored item, safe to show with textContent (never as HTML). */
 export function describeIgnored(item) {
   const shown = item.value.length > 40 ? `${item.value.slice(0, 40)}…` : item.value;
-  // The widget's messages already start with the name and value ("dt = 0: must be ...").
-  if (item.reason.startsWith(`${item.name} =`)) return item.reason;
+  // The widget's messages are sentences that name the field and the refused text already.
+  if (item.sentence) return item.reason;
   return `${item.name} = "${shown}": ${item.reason}`;
 }

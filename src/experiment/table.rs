@@ -4,7 +4,9 @@
 //! from it; nothing else states these parameters.
 //!
 //! Each entry says which method the thesis used and, for the page's presets, which one the page
-//! runs: changing what the page shows is an edit of `page.method` here.
+//! runs: changing what the page shows is an edit of `page.method` here. The page runs every
+//! figure with the accurate method, so a reader first sees what the physics does, and offers
+//! the thesis's own scheme beside it (a companion button) where the thesis integrated one.
 
 use super::chapter::Chapter;
 use super::entry::{Erratum, Experiment, Length, Origin, PagePreset, Release};
@@ -149,13 +151,13 @@ pub const EXPERIMENTS: &[Experiment] = &[
         dt: FIG_2_2_DT,
         length: FIG_2_2_STEPS,
         thesis_method: Some(Method::Thesis),
-        page: preset(Chapter::Delayed, Method::Thesis),
+        page: preset(Chapter::Delayed, Method::Accurate),
         erratum: Some(&LABEL_SWAP),
         note: "With the accurate method (b) grows about fourfold and stays below light speed, \
                and (c) passes it near τ = 48.5. The thesis's scheme runs away sooner ((b) near \
                τ = 113, (c) near τ = 40): its bisection accepts any grid index with |F| < 10 dt, \
                so for a = 0.01 its retarded time lags about 3.5 times the true delay, and the \
-               amplitude grows that much faster. Switch Method to compare.",
+               amplitude grows that much faster. The preset's two buttons run it either way.",
     },
     Experiment {
         id: "fig2.3",
@@ -194,7 +196,7 @@ pub const EXPERIMENTS: &[Experiment] = &[
         dt: FIG_3_2_DT,
         length: FIG_3_2_STEPS,
         thesis_method: Some(Method::Thesis),
-        page: preset(Chapter::Combined, Method::Thesis),
+        page: preset(Chapter::Combined, Method::Accurate),
         erratum: Some(&RETARDED_TIME_SIGN),
         note: "Amplitude and period both grow and the sinusoid turns into a triangle wave; \
                figure 3.5 is the same release with the other stiffness, drawn dashed here.",

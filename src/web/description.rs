@@ -9,39 +9,9 @@ use crate::charts::THEMES;
 use super::chapter::Chapter;
 use super::display_units::UnitSystem;
 use super::figures::caption;
+use super::json::{array, object, text};
 use super::readout::Readout;
 use super::setting_specs::{Input, SettingSpec, MAX_VALUE_CHARS, SETTINGS};
-
-/// A JSON string literal.
-fn text(s: &str) -> String {
-    let mut out = String::with_capacity(s.len() + 2);
-    out.push('"');
-    for c in s.chars() {
-        match c {
-            '"' => out.push_str("\\\""),
-            '\\' => out.push_str("\\\\"),
-            c if (c as u32) < 0x20 => out.push_str(&format!("\\u{:04x}", c as u32)),
-            c => out.push(c),
-        }
-    }
-    out.push('"');
-    out
-}
-
-/// A JSON object from (key, already-written value) pairs.
-fn object(fields: &[(&str, String)]) -> String {
-    let inner: Vec<String> = fields
-        .iter()
-        .map(|(k, v)| format!("{}:{v}", text(k)))
-        .collect();
-    format!("{{{}}}", inner.join(","))
-}
-
-/// A JSON array from already-written values.
-fn array(items: impl IntoIterator<Item = String>) -> String {
-    let inner: Vec<String> = items.into_iter().collect();
-    format!("[{}]", inner.join(","))
-}
 
 /// The name a chapter's files carry: `intro`, `ch2`, ...
 fn file_part(c: Chapter) -> String {
@@ -79,11 +49,11 @@ fn chapter(c: Chapter) -> String {
 }
 
 fn number(v: f64) -> Option<String> {
-    v.is_finite().then(|| format!("{v}"))
+    v.is_finite().then(|| super::json::number(v))
 }
 
 fn slider(min: f64, max: f64, step: f64) -> String {
-    let n = |v: f64| number(v).unwrap_or_else(|| "null".into());
+    let n = super::json::number;
     object(&[("min", n(min)), ("max", n(max)), ("step", n(step))])
 }
 
@@ -155,13 +125,6 @@ mod wasm {
 #[cfg(test)]
 mod tests {
     use super::*;
-
-    #[test]
-    fn strings_are_escaped_and_numbers_finite() {
-        assert_eq!(text("a \"b\" \\ \n"), "\"a \\\"b\\\" \\\\ \\u000a\"");
-        assert_eq!(number(f64::INFINITY), None);
-        assert_eq!(number(0.001).as_deref(), Some("0.001"));
-    }
 
     #[test]
     fn the_description_names_every_chapter_setting_and_readout() {

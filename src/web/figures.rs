@@ -6,6 +6,7 @@ use crate::charts::{self, line_figure, Curve, Figure, Marker, Series, SeriesStyl
 use crate::trace::Column;
 
 use super::chapter::PlotKind;
+use super::event_list::mark_events;
 use super::figures_analysis as an;
 use super::recording::{history, run_style, span, tag, upto};
 use super::runner::View;
@@ -223,7 +224,7 @@ pub struct Options {
 }
 
 /// Builds the figure of one plot for the runs `runs` as `view` shows them (on a log y axis
-/// when asked and offered).
+/// when asked and offered); the time plots carry a mark at each event up to the cursor.
 pub fn build(kind: PlotKind, runs: &[Pick], view: &View, options: Options) -> Figure {
     let tau = view.tau;
     let log = options.log && kind.offers_log();
@@ -260,6 +261,14 @@ pub fn build(kind: PlotKind, runs: &[Pick], view: &View, options: Options) -> Fi
     };
     if log {
         charts::to_log_y(&mut fig);
+    }
+    // The time plots mark each event that has happened by the cursor (see `event_list`).
+    match kind {
+        PlotKind::Position | PlotKind::Velocity => {
+            mark_events(&mut fig, runs, tau, (view.from, view.to));
+        }
+        PlotKind::Energy => mark_events(&mut fig, runs, tau, (0.0, tau)),
+        _ => {}
     }
     fig
 }

@@ -9,6 +9,7 @@ pub mod clock;
 pub mod description;
 pub mod display_units;
 pub mod energy_scale;
+pub mod event_list;
 pub mod export;
 pub mod figures;
 mod figures_analysis;
@@ -16,6 +17,8 @@ mod figures_spacetime;
 pub mod plot_figure;
 pub mod plot_units;
 pub mod plot_nav;
+pub mod json;
+pub mod messages;
 pub mod readout;
 pub mod recording;
 pub mod runner;
@@ -25,6 +28,7 @@ pub mod selection;
 pub mod setting_specs;
 pub mod settings;
 pub mod track;
+pub mod snapshot;
 
 #[cfg(target_arch = "wasm32")]
 mod bench;

@@ -1,37 +1,14 @@
-//! The readouts beside the animation: time, energy and its change, measured against exact
-//! period, the fastest speed as a fraction of c, and the warnings (light speed reached, the
-//! retarded time jumping back, a run that had to stop). Computed from the recording up to the
-//! cursor, so they agree with what the animation shows.
+//! The readouts beside the animation, for every run shown: time, energy and its change,
+//! the measured period against the exact (or predicted) one at the run's current amplitude,
+//! and the fastest speed as a fraction of c. Computed at the cursor from the run's recording
+//! and its swing log (which sees every step, whatever the recording keeps), so they agree with
+//! what the animation shows. One run reads as a list; several as a table, one row per run.
 
-use crate::analysis::crossings::{envelope, periods};
 use crate::analysis::reference::{amplitude_from_energy, reference_period};
-use crate::events::summary;
 use crate::experiment::Run;
 use crate::trace::Column;
 
 use super::display_units::{significant, Dimension, UnitSystem};
-use super::recording::{recent_crossings, RECENT_ROWS};
-
-/// The texts of one widget's readouts.
-#[derive(Debug, Clone, PartialEq, Default)]
-pub struct Readouts {
-    /// Time at the cursor.
-    pub tau: String,
-    /// Steps taken up to the cursor.
-    pub steps: String,
-    /// Energy of the main run at the cursor.
-    pub energy: String,
-    /// Energy change since release (absolute and relative).
-    pub denergy: String,
-    /// Last full period measured from zero crossings of x1.
-    pub period: String,
-    /// The exact (or reference) period for this model and amplitude.
-    pub exact: String,
-    /// Fastest speed of the main run so far, as a fraction of c.
-    pub vmax: String,
-    /// Warnings, one sentence each; empty when all is well.
-    pub warning: String,
-}
 
 /// One readout, as the page names and labels it.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -40,23 +17,35 @@ pub enum Readout {
     Tau,
     /// Steps up to the cursor.
     Steps,
-    /// Energy of the main run.
+    /// Energy of the run.
     Energy,
-    /// Its change since release.
+    /// Its change since release (with the relative change when one run is shown).
     EnergyChange,
+    /// Its change relative to the release energy.
+    RelativeChange,
     /// The last measured period.
     Period,
-    /// The reference period.
+    /// The exact or predicted period at the current amplitude.
     Exact,
     /// Fastest speed so far.
     MaxSpeed,
-    /// The warnings (a paragraph of its own on the page).
-    Warning,
 }
 
 impl Readout {
-    /// Every readout, in page order.
+    /// Every readout.
     pub const ALL: [Readout; 8] = [
+        Readout::Tau,
+        Readout::Steps,
+        Readout::Energy,
+        Readout::EnergyChange,
+        Readout::RelativeChange,
+        Readout::Period,
+        Readout::Exact,
+        Readout::MaxSpeed,
+    ];
+
+    /// What one run shows, in page order.
+    pub const ONE_RUN: [Readout; 7] = [
         Readout::Tau,
         Readout::Steps,
         Readout::Energy,
@@ -64,7 +53,16 @@ impl Readout {
         Readout::Period,
         Readout::Exact,
         Readout::MaxSpeed,
-        Readout::Warning,
+    ];
+
+    /// The columns of the table of several runs.
+    pub const TABLE: [Readout; 6] = [
+        Readout::Tau,
+        Readout::EnergyChange,
+        Readout::RelativeChange,
+        Readout::Period,
+        Readout::Exact,
+        Readout::MaxSpeed,
     ];
 
     /// Its name (the page's `data-readout`).
@@ -74,24 +72,35 @@ impl Readout {
             Readout::Steps => "steps",
             Readout::Energy => "energy",
             Readout::EnergyChange => "denergy",
+            Readout::RelativeChange => "drel",
             Readout::Period => "period",
             Readout::Exact => "exact",
             Readout::MaxSpeed => "vmax",
-            Readout::Warning => "warning",
         }
     }
 
-    /// Its label on the page ("" for the warnings, which speak for themselves).
+    /// Its label in the list of one run.
     pub fn label(self) -> &'static str {
         match self {
             Readout::Tau => "τ",
             Readout::Steps => "Steps",
             Readout::Energy => "Energy",
             Readout::EnergyChange => "Energy change",
+            Readout::RelativeChange => "Relative energy change",
             Readout::Period => "Period, measured",
             Readout::Exact => "Period, exact",
             Readout::MaxSpeed => "Max speed / c",
-            Readout::Warning => "",
+        }
+    }
+
+    /// Its header in the table of several runs (short).
+    pub fn header(self) -> &'static str {
+        match self {
+            Readout::EnergyChange => "ΔE",
+            Readout::RelativeChange => "ΔE / E₀",
+            Readout::Exact => "Period, exact or predicted",
+            Readout::MaxSpeed => "max |v| / c",
+            other => other.label(),
         }
     }
 
@@ -99,24 +108,57 @@ impl Readout {
     pub fn initial(self) -> &'static str {
         match self {
             Readout::Tau | Readout::Steps => "0",
-            Readout::Warning => "",
             _ => "–",
         }
     }
 }
 
-impl Readouts {
-    /// The text of one readout.
-    pub fn text(&self, r: Readout) -> &str {
+/// The readouts of one run at the cursor, as texts.
+#[derive(Debug, Clone, PartialEq, Default)]
+pub struct RunReadouts {
+    /// Time at the cursor (the run's end, if it stopped before).
+    pub tau: String,
+    /// Steps taken up to the cursor.
+    pub steps: String,
+    /// Energy at the cursor.
+    pub energy: String,
+    /// E − E₀.
+    pub change: String,
+    /// (E − E₀) / |E₀|.
+    pub relative: String,
+    /// The last full period measured before the cursor (or twice the last half period).
+    pub period: String,
+    /// The exact or predicted period at the current amplitude.
+    pub exact: String,
+    /// What `exact` is ("exact T₁(a)", "T₂(A), current A", ...).
+    pub exact_what: String,
+    /// Fastest speed of either mass up to the cursor.
+    pub vmax: String,
+}
+
+impl RunReadouts {
+    /// The text of `r` as the list of one run shows it.
+    pub fn listed(&self, r: Readout) -> String {
         match r {
-            Readout::Tau => &self.tau,
-            Readout::Steps => &self.steps,
-            Readout::Energy => &self.energy,
-            Readout::EnergyChange => &self.denergy,
-            Readout::Period => &self.period,
-            Readout::Exact => &self.exact,
-            Readout::MaxSpeed => &self.vmax,
-            Readout::Warning => &self.warning,
+            Readout::EnergyChange if self.relative != "–" => {
+                format!("{} ({} relative)", self.change, self.relative)
+            }
+            Readout::Exact => format!("{} ({})", self.exact, self.exact_what),
+            other => self.cell(other),
+        }
+    }
+
+    /// The text of `r` as the table shows it.
+    pub fn cell(&self, r: Readout) -> String {
+        match r {
+            Readout::Tau => self.tau.clone(),
+            Readout::Steps => self.steps.clone(),
+            Readout::Energy => self.energy.clone(),
+            Readout::EnergyChange => self.change.clone(),
+            Readout::RelativeChange => self.relative.clone(),
+            Readout::Period => self.period.clone(),
+            Readout::Exact => format!("{} ({})", self.exact, self.exact_what),
+            Readout::MaxSpeed => self.vmax.clone(),
         }
     }
 }
@@ -126,7 +168,7 @@ const DIGITS: usize = 6;
 
 /// A readout's number in `units`: six significant digits, a superscript power of ten outside
 /// 10⁻³ to 10⁵ ("2.81735×10⁻⁷", never "2.817e-7"), its SI unit after it, "–" if not finite.
-fn fmt_sig(v: f64, d: Dimension, units: &UnitSystem) -> String {
+pub fn fmt_sig(v: f64, d: Dimension, units: &UnitSystem) -> String {
     if v.is_finite() {
         units.show(v, d, DIGITS)
     } else {
@@ -152,46 +194,47 @@ pub fn label_in(r: Readout, units: &UnitSystem) -> &'static str {
     }
 }
 
-/// Readouts at the cursor `tau` in `units`; the first run is the main one.
-pub fn readouts(runs: &[Run], tau: f64, units: &UnitSystem) -> Readouts {
-    let Some(main) = runs.first() else {
-        return Readouts::default();
-    };
-    let t = main.trace();
-    let row = main.row_at(tau);
-    let end = row + 1;
+/// The readouts of `run` at the cursor `tau`, in `units`.
+pub fn run_readouts(run: &Run, tau: f64, units: &UnitSystem) -> RunReadouts {
+    let t = run.trace();
+    let row = run.row_at(tau);
     let energy = t.column(Column::Energy);
     let (e0, e) = (energy[0], energy[row]);
-    let energy_text = |v: f64| fmt_sig(v, Dimension::Energy, units);
-    let denergy = if e0 != 0.0 {
-        let relative = (e - e0) / e0.abs();
-        format!("{} ({} relative)", energy_text(e - e0), signed(relative))
-    } else {
-        energy_text(e - e0)
-    };
+    let at = tau.min(run.tau());
     let time_text = |v: f64| fmt_sig(v, Dimension::Time, units);
-    let crossings = recent_crossings(main, end);
-    let period = periods(&crossings)
-        .last()
-        .map_or("–".to_string(), |p| time_text(p.1));
-    let amp = current_amplitude(main, end);
-    let (exact, what) = reference_period(main.params(), amp);
-    let vmax = max_speed(main, tau);
+    let energy_text = |v: f64| fmt_sig(v, Dimension::Energy, units);
+    let swings = run.simulation().swings();
+    let period = swings.crossing_before(at).map_or("–".to_string(), |c| {
+        if c.period.is_finite() {
+            time_text(c.period)
+        } else if c.half_period.is_finite() {
+            format!("{} (twice a half)", time_text(2.0 * c.half_period))
+        } else {
+            "–".to_string()
+        }
+    });
+    let (exact, what) = reference_period(run.params(), current_amplitude(run, at));
+    let vmax = max_speed(run, tau);
     let (tau_text, vmax) = if units.is_si() {
         let speed = units.show(vmax, Dimension::Velocity, 3);
-        (time_text(tau), format!("{vmax:.4} ({speed})"))
+        (time_text(at), format!("{vmax:.4} ({speed})"))
     } else {
-        (format!("{tau:.3}"), format!("{vmax:.4}"))
+        (format!("{at:.3}"), format!("{vmax:.4}"))
     };
-    Readouts {
+    RunReadouts {
         tau: tau_text,
-        steps: steps_at(main, row).to_string(),
+        steps: steps_at(run, row).to_string(),
         energy: energy_text(e),
-        denergy,
+        change: energy_text(e - e0),
+        relative: if e0 != 0.0 {
+            signed((e - e0) / e0.abs())
+        } else {
+            "–".to_string()
+        },
         period,
-        exact: format!("{} ({what})", time_text(exact)),
+        exact: time_text(exact),
+        exact_what: what.to_string(),
         vmax,
-        warning: warnings(runs, tau),
     }
 }
 
@@ -205,22 +248,19 @@ fn steps_at(run: &Run, row: usize) -> u64 {
     }
 }
 
-/// The amplitude the reference period is taken at: from the energy for the conservative
-/// one-mass models (a release with speed swings wider than `a`), from the last turning point
-/// for the delayed models, whose amplitude grows.
-fn current_amplitude(run: &Run, end: usize) -> f64 {
+/// The amplitude the reference period is taken at, at time `tau`: from the energy for the
+/// conservative one-mass models (a release with speed swings wider than `a`); for the others,
+/// whose amplitude grows, the last turning point before `tau` in the swing log, however long
+/// ago (the release amplitude before the first).
+fn current_amplitude(run: &Run, tau: f64) -> f64 {
     let p = run.params();
-    let t = run.trace();
-    if let Some(amp) = amplitude_from_energy(p, t.column(Column::Energy)[0]) {
+    if let Some(amp) = amplitude_from_energy(p, run.trace().column(Column::Energy)[0]) {
         return amp;
     }
-    let start = end.saturating_sub(RECENT_ROWS);
-    let (taus, x1, v1) = (
-        &t.column(Column::Tau)[start..end],
-        &t.column(Column::X1)[start..end],
-        &t.column(Column::V1)[start..end],
-    );
-    envelope(taus, x1, v1).last().map_or(p.a.abs(), |e| e.1)
+    let swings = run.simulation().swings();
+    swings
+        .turn_before(tau)
+        .map_or(0.5 * (p.a - p.release_x2()).abs(), |t| t.amplitude)
 }
 
 /// Fastest |v| of either mass up to `tau`.
@@ -245,123 +285,36 @@ fn max_speed(run: &Run, tau: f64) -> f64 {
     }
 }
 
-/// One sentence per kind of event up to `tau` (the earliest of each kind, per run, in the
-/// words of [`crate::events::Event::sentence`]), each naming its run when several are shown.
-fn warnings(runs: &[Run], tau: f64) -> String {
-    let named = runs.len() > 1;
-    let mut out = Vec::new();
-    for run in runs {
-        // The first of each kind only: how often it recurred is for the CLI and the index.
-        for sentence in summary(run.events(), tau).iter().map(|(e, _)| e.sentence()) {
-            if named {
-                out.push(format!("⚠ {}: {sentence}", run.spec().label));
-            } else {
-                out.push(format!("⚠ {sentence}"));
-            }
-        }
-    }
-    out.join(" ")
+/// The readouts of every run at the cursor, as the page lays them out: the list of one run,
+/// or a table with a row per run.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ReadoutTable {
+    /// The readouts shown, in order.
+    pub columns: Vec<Readout>,
+    /// One row per run, in the runs' order: the texts of `columns`.
+    pub rows: Vec<Vec<String>>,
 }
 
-#[cfg(test)]
-mod tests {
-    use super::*;
-    use crate::web::chapter::Chapter;
-    use crate::web::runner::Runner;
-    use crate::web::settings::Settings;
-
-    #[test]
-    fn classical_release_above_one_warns_of_light_speed() {
-        let mut s = Settings::new(Chapter::Intro);
-        s.set("a", "1.5").expect("a");
-        let r = Runner::new(s.runs(), 1000).expect("runner");
-        let out = readouts(r.runs(), r.head_tau(), &UnitSystem::Natural);
-        assert!(out.warning.contains("light speed"), "{}", out.warning);
-        let vmax: f64 = out.vmax.parse().expect("a number");
-        assert!(
-            (vmax - 1.5).abs() < 1e-3,
-            "classical top speed is a: {vmax}"
-        );
-        assert!(out.exact.starts_with("6.28319"), "{}", out.exact);
-    }
-
-    #[test]
-    fn measured_period_matches_the_exact_one_in_chapter_one() {
-        let r = Runner::new(Settings::new(Chapter::Relativistic).runs(), 3000).expect("runner");
-        let out = readouts(r.runs(), r.head_tau(), &UnitSystem::Natural);
-        let measured: f64 = out.period.parse().expect("a measured period");
-        // T1(1) = 7.38068454944 (docs/physics.md §Relativistic oscillator); leapfrog at dt = 0.01 is well within 1e-3.
-        assert!((measured - 7.380_684_549_44).abs() < 1e-3, "{measured}");
-        assert!(out.denergy.contains("relative"));
-        assert!(out.exact.starts_with("7.38068"), "{}", out.exact);
-        assert!(
-            out.energy.parse::<f64>().is_ok(),
-            "plain digits: {}",
-            out.energy
-        );
-    }
-
-    #[test]
-    fn in_si_the_readouts_give_seconds_joules_and_metres_per_second() {
-        use crate::analysis::units::SPEED_OF_LIGHT;
-        let r = Runner::new(Settings::new(Chapter::Relativistic).runs(), 3000).expect("runner");
-        let natural = readouts(r.runs(), r.head_tau(), &UnitSystem::Natural);
-        // 4 kg on 1 N/m: t0 = 2 s, so every time doubles; E in units of m c² = 4 c² J.
-        let si = UnitSystem::parse("si", "4", "1").expect("SI");
-        let out = readouts(r.runs(), r.head_tau(), &si);
-        let number = |text: &str, unit: &str| -> f64 {
-            let t = text
-                .split(" (")
-                .next()
-                .expect("a value")
-                .trim_end_matches(unit)
-                .trim();
-            match t.split_once("×10") {
-                None => t.parse().expect("a number"),
-                Some((m, p)) => {
-                    let digits: String = p.chars().map(superscript_digit).collect();
-                    m.parse::<f64>().expect("a mantissa")
-                        * 10f64.powi(digits.parse().expect("a power"))
+/// The readouts of `runs` at the cursor `tau`, in `units`.
+pub fn readout_table(runs: &[Run], tau: f64, units: &UnitSystem) -> ReadoutTable {
+    let columns: Vec<Readout> = if runs.len() == 1 {
+        Readout::ONE_RUN.to_vec()
+    } else {
+        Readout::TABLE.to_vec()
+    };
+    let rows = runs
+        .iter()
+        .map(|run| {
+            let r = run_readouts(run, tau, units);
+            let text = |&c: &Readout| {
+                if runs.len() == 1 {
+                    r.listed(c)
+                } else {
+                    r.cell(c)
                 }
-            }
-        };
-        let period: f64 = natural.period.parse().expect("a period");
-        assert!(out.period.ends_with(" s"), "{}", out.period);
-        assert!(
-            (number(&out.period, "s") / period - 2.0).abs() < 1e-5,
-            "{}",
-            out.period
-        );
-        assert!(
-            out.exact.starts_with("14.7614 s ("),
-            "2 T1(1) = 14.76137: {}",
-            out.exact
-        );
-        let e: f64 = natural.energy.parse().expect("an energy");
-        let joules = number(&out.energy, "J");
-        assert!(out.energy.ends_with(" J"), "{}", out.energy);
-        assert!((joules / (4.0 * SPEED_OF_LIGHT * SPEED_OF_LIGHT * e) - 1.0).abs() < 1e-5);
-        assert!(
-            out.vmax.starts_with(&natural.vmax) && out.vmax.ends_with(" m/s)"),
-            "{}",
-            out.vmax
-        );
-        assert_eq!(label_in(Readout::Tau, &si), "t");
-        assert_eq!(label_in(Readout::Tau, &UnitSystem::Natural), "τ");
-    }
-
-    #[test]
-    fn a_relative_change_carries_its_sign_and_a_real_power_of_ten() {
-        assert_eq!(signed(2.817_35e-7), "+2.82×10⁻⁷");
-        assert_eq!(signed(-0.125), "−0.125");
-        assert_eq!(signed(0.0), "0.00");
-    }
-
-    fn superscript_digit(c: char) -> char {
-        match "⁰¹²³⁴⁵⁶⁷⁸⁹".chars().position(|d| d == c) {
-            Some(i) => char::from(b'0' + i as u8),
-            None if c == '⁻' => '-',
-            None => c,
-        }
-    }
+            };
+            columns.iter().map(text).collect()
+        })
+        .collect();
+    ReadoutTable { columns, rows }
 }

@@ -105,9 +105,16 @@ impl Runner {
         self.target = self.head_tau();
     }
 
-    /// The time at the head of the recording (the main run's).
+    /// The time at the head of the recording: the furthest any run has got (a run that
+    /// stopped early stays behind).
     pub fn head_tau(&self) -> f64 {
-        self.runs.first().map_or(0.0, Run::tau)
+        self.runs.iter().map(Run::tau).fold(0.0, f64::max)
+    }
+
+    /// The run whose recording reaches the head: its rows are the cursor's places.
+    fn clock_run(&self) -> Option<&Run> {
+        let head = self.head_tau();
+        self.runs.iter().find(|r| r.tau() >= head)
     }
 
     /// The time the reader is looking at.
@@ -118,6 +125,75 @@ impl Runner {
     /// True when the cursor is at the head and the run can still grow.
     fn live(&self) -> bool {
         self.view.is_none() && self.length == 0
+    }
+
+    /// Whether nothing is left to show: the cursor at the head of a fixed-length run, or of
+    /// open runs that have all stopped. Playing on from here means replaying.
+    pub fn ended(&self) -> bool {
+        let at_head = self.view.is_none_or(|t| t >= self.head_tau());
+        at_head && (self.length > 0 || self.runs.iter().all(|r| r.stopped().is_some()))
+    }
+
+    /// Moves the cursor to `tau` (clamped to the recording), paused; at the head of an open
+    /// run it goes live again.
+    pub fn seek(&mut self, tau: f64) {
+        let head = self.head_tau();
+        let tau = if tau.is_finite() {
+            tau.clamp(0.0, head)
+        } else {
+            head
+        };
+        self.view = if tau >= head && self.length == 0 {
+            None
+        } else {
+            Some(tau)
+        };
+        self.set_playing(false);
+    }
+
+    /// Moves the cursor to recorded row `row` of the clock run (its last row: the head).
+    pub fn scrub_row(&mut self, row: usize) {
+        let tau = self.clock_run().map_or(0.0, |r| {
+            let taus = r.trace().column(Column::Tau);
+            taus.get(row).or(taus.last()).copied().unwrap_or(0.0)
+        });
+        self.seek(tau);
+    }
+
+    /// The cursor's place in the recording: (its row, the rows recorded) of the clock run.
+    pub fn cursor_row(&self) -> (usize, usize) {
+        self.clock_run().map_or((0, 1), |r| {
+            let rows = r.trace().len();
+            if self.view.is_none() {
+                (rows.saturating_sub(1), rows)
+            } else {
+                (r.row_at(self.view_tau()), rows)
+            }
+        })
+    }
+
+    /// Back to the release at tau = 0, paused: a fixed-length run's cursor goes to its start,
+    /// open runs start again from their release (what they recorded is dropped).
+    pub fn rewind(&mut self) -> Result<(), SpringsError> {
+        if self.length > 0 {
+            self.view = Some(0.0);
+        } else {
+            let specs = self.runs.iter().map(|r| r.spec().clone());
+            self.runs = specs
+                .map(|spec| Run::new(spec, Recording::bounded(TRACE_ROWS)))
+                .collect::<Result<Vec<_>, _>>()?;
+            self.view = None;
+        }
+        self.set_playing(false);
+        Ok(())
+    }
+
+    /// Plays on from the cursor, or, when the run has ended, replays it from its start.
+    pub fn play(&mut self) {
+        if self.ended() {
+            self.view = Some(0.0);
+        }
+        self.set_playing(true);
     }
 
     /// One animation frame at wall time `now_ms`: advances by the clock if playing.
@@ -151,6 +227,9 @@ impl Runner {
     fn forward(&mut self, owed: f64) -> bool {
         if self.live() {
             self.advance_live_by(owed);
+            if self.runs.iter().all(|r| r.stopped().is_some()) {
+                self.playing = false; // every run has stopped: nothing more to play
+            }
             return true;
         }
         let head = self.head_tau();
@@ -176,11 +255,11 @@ impl Runner {
             self.target = self.head_tau();
             return;
         }
-        let Some(main) = self.runs.first() else {
+        let Some(clock) = self.clock_run() else {
             return;
         };
-        let taus = main.trace().column(Column::Tau);
-        let row = main.row_at(self.view_tau());
+        let taus = clock.trace().column(Column::Tau);
+        let row = clock.row_at(self.view_tau());
         match taus.get(row + 1) {
             Some(&t) => self.view = Some(t),
             None if self.length == 0 => {
@@ -193,13 +272,13 @@ impl Runner {
 
     /// One step backward through the recording (stops at the release).
     pub fn step_back(&mut self) {
-        let Some(main) = self.runs.first() else {
+        let Some(clock) = self.clock_run() else {
             return;
         };
-        let taus = main.trace().column(Column::Tau);
-        let row = main.row_at(self.view_tau());
+        let taus = clock.trace().column(Column::Tau);
+        let row = clock.row_at(self.view_tau());
         self.view = Some(taus.get(row.saturating_sub(1)).copied().unwrap_or(0.0));
-        self.playing = false;
+        self.set_playing(false);
     }
 
     /// Moves forward by what one 60 Hz frame covers at `speed`.
@@ -261,103 +340,14 @@ impl Runner {
         self.target = self.head_tau();
     }
 
-    /// Where the cursor is, as a fraction of the recording.
+    /// Where the cursor is, as a fraction of the recording (0 at the release, also before
+    /// anything is recorded).
     pub fn position(&self) -> f64 {
         let head = self.head_tau();
         if head > 0.0 {
             (self.view_tau() / head).clamp(0.0, 1.0)
         } else {
-            1.0
+            0.0
         }
-    }
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-    use crate::web::chapter::Chapter;
-    use crate::web::settings::Settings;
-
-    fn runner(chapter: Chapter, length: u64) -> Runner {
-        Runner::new(Settings::new(chapter).runs(), length).expect("valid defaults")
-    }
-
-    #[test]
-    fn live_run_advances_with_the_clock_only_when_playing() {
-        let mut r = runner(Chapter::Intro, 0);
-        assert!(!r.frame(0.0, 1.0));
-        r.set_playing(true);
-        r.frame(1000.0, 1.0);
-        r.frame(1100.0, 1.0); // 0.1 tau at dt = 0.01: 10 steps
-        assert!((r.head_tau() - 0.1).abs() < 1e-9, "{}", r.head_tau());
-        r.set_playing(false);
-        assert!(!r.frame(1200.0, 1.0));
-        assert!((r.view_tau() - 0.1).abs() < 1e-9);
-    }
-
-    #[test]
-    fn a_frame_takes_at_most_the_step_budget_and_drops_the_backlog() {
-        let mut s = Settings::new(Chapter::Intro);
-        s.set("dt", "0.001").expect("dt");
-        let mut r = Runner::new(s.runs(), 0).expect("runner");
-        r.set_playing(true);
-        r.frame(0.0, 1000.0);
-        r.frame(250.0, 1000.0); // 250 tau owed = 250 000 steps, capped at the budget
-        let capped = STEP_BUDGET_PER_FRAME as f64 * 0.001;
-        assert!((r.head_tau() - capped).abs() < 1e-9, "{}", r.head_tau());
-        r.frame(251.0, 1000.0); // 1 tau more: the dropped backlog is not caught up
-        assert!(
-            (r.head_tau() - capped - 1.0).abs() < 1e-9,
-            "{}",
-            r.head_tau()
-        );
-    }
-
-    #[test]
-    fn step_back_and_scrub_move_through_the_recording_then_back_to_live() {
-        let mut r = runner(Chapter::Intro, 0);
-        for _ in 0..10 {
-            r.step();
-        }
-        r.step_back();
-        assert!((r.view_tau() - 0.09).abs() < 1e-9);
-        r.scrub(0.5);
-        assert!((r.view_tau() - 0.05).abs() < 1e-9);
-        r.step();
-        assert!((r.view_tau() - 0.06).abs() < 1e-9);
-        r.scrub(1.0);
-        r.step(); // live again: a new physics step
-        assert!((r.head_tau() - 0.11).abs() < 1e-9);
-    }
-
-    #[test]
-    fn the_view_pages_by_half_a_window_and_a_figure_shows_all_of_its_run() {
-        let mut r = runner(Chapter::Intro, 0); // window: 8 classical periods = 16 pi
-        let width = 8.0 * crate::analysis::exact::classical_period();
-        assert_eq!((r.view().from, r.view().to), (0.0, width));
-        r.advance_live(6000); // tau = 60, in the third half page [8 pi, 16 pi + 8 pi]
-        let v = r.view();
-        assert!(
-            (v.from - width / 2.0).abs() < 1e-9 && v.from < v.tau && v.tau < v.to,
-            "{v:?}"
-        );
-        let r = runner(Chapter::Relativistic, 500);
-        assert_eq!((r.view().from, r.view().to), (0.0, 5.0));
-    }
-
-    #[test]
-    fn fixed_length_runs_are_computed_at_once_and_play_to_their_end() {
-        let mut r = runner(Chapter::Relativistic, 500);
-        assert!((r.head_tau() - 5.0).abs() < 1e-9, "{}", r.head_tau());
-        assert_eq!(r.view_tau(), r.head_tau(), "a figure is shown whole");
-        r.scrub(0.0);
-        r.set_playing(true);
-        r.frame(0.0, 100.0);
-        r.frame(100.0, 100.0); // 10 tau owed, more than the run holds
-        assert!((r.view_tau() - 5.0).abs() < 1e-9);
-        assert!(
-            !r.playing(),
-            "playback stops at the end of a fixed-length run"
-        );
     }
 }

@@ -57,6 +57,9 @@ pub struct SettingSpec {
     pub min: f64,
     /// Largest allowed value, for numbers.
     pub max: f64,
+    /// Whether `min` and `max` themselves are excluded (the starting speeds stay below light
+    /// speed).
+    pub open: bool,
 }
 
 const fn number(name: &'static str, label: &'static str, min: f64, max: f64) -> SettingSpec {
@@ -70,6 +73,7 @@ const fn number(name: &'static str, label: &'static str, min: f64, max: f64) -> 
         },
         min,
         max,
+        open: false,
     }
 }
 
@@ -85,6 +89,7 @@ pub const SETTINGS: &[SettingSpec] = &[
         input: Input::Preset,
         min: NO_LIMITS.0,
         max: NO_LIMITS.1,
+        open: false,
     },
     SettingSpec {
         input: Input::Number {
@@ -100,8 +105,14 @@ pub const SETTINGS: &[SettingSpec] = &[
         },
         ..number("x2", "Mass 2 start x₂", -MAX_AMPLITUDE, MAX_AMPLITUDE)
     },
-    number("v1", "Mass 1 start speed v₁", -1.0, 1.0),
-    number("v2", "Mass 2 start speed v₂", -1.0, 1.0),
+    SettingSpec {
+        open: true,
+        ..number("v1", "Mass 1 start speed v₁", -1.0, 1.0)
+    },
+    SettingSpec {
+        open: true,
+        ..number("v2", "Mass 2 start speed v₂", -1.0, 1.0)
+    },
     number("dt", "Time step dτ", MIN_DT, MAX_DT),
     SettingSpec {
         input: Input::Count,

@@ -6,6 +6,7 @@
 
 use crate::error::SpringsError;
 use crate::experiment::{Experiment, RunSpec};
+use crate::number::parse_decimal;
 use crate::params::{Method, Model, Params, Stiffness};
 
 use super::chapter::{other_stiffness, Chapter};
@@ -31,12 +32,11 @@ fn invalid(name: &'static str, value: &str, allowed: &str) -> SpringsError {
     SpringsError::invalid(name, format!("{value:?}"), allowed)
 }
 
-/// Parses a finite number; "abc", "", "NaN" and "inf" are errors naming the control.
+/// Parses a finite number as a person may type it (a Unicode minus, a leading "+", spaces, a
+/// decimal comma: [`parse_decimal`]); "abc", "", "NaN", "1,000" are errors naming the control
+/// and saying why (the page words them with `messages::field_message`).
 pub fn parse_number(name: &'static str, text: &str) -> Result<f64, SpringsError> {
-    match text.trim().parse::<f64>() {
-        Ok(v) if v.is_finite() => Ok(v),
-        _ => Err(invalid(name, text, "must be a finite number")),
-    }
+    parse_decimal(text).map_err(|why| invalid(name, text, why.reason()))
 }
 
 /// Formats a number for a control or a URL: the shortest text that reads back the same.

@@ -13,15 +13,16 @@ use crate::error::SpringsError;
 use super::chapter::{Chapter, PlotKind};
 use super::display_units::UnitSystem;
 use super::layout_bar::{layout_bar, show_layout};
+use super::messages::field_message;
 use super::plot_figure::PanelAsk;
 use super::plots::{PlotView, Stale};
-use super::readout::{label_in, readouts, Readout, Readouts};
 use super::runner::Runner;
 use super::scene::Scene;
 use super::selection::{Layout, Selection};
 use super::settings::Settings;
+use super::snapshot::{PlayAction, Snapshot};
 
-/// Readouts refresh at most this often while playing (ms).
+/// Readouts and events refresh at most this often while playing (ms); the cursor, every frame.
 const READOUT_MS: f64 = 150.0;
 /// Each plot of the whole recording refreshes at most this often while playing (ms), and at
 /// most one of them per frame, so their analyses never pile up on one frame.
@@ -36,7 +37,6 @@ fn js_error(e: SpringsError) -> JsValue {
 pub struct Widget {
     settings: Settings,
     pub(super) runner: Runner,
-    root: HtmlElement,
     scene: Scene,
     pub(super) plots: Vec<PlotView>,
     /// How the canvases look.
@@ -50,7 +50,10 @@ pub struct Widget {
     /// Something changed that the canvases do not show yet.
     pub(super) dirty: bool,
     last_readout_ms: f64,
-    shown: Readouts,
+    /// The state the page draws its controls from, its JSON and how often it has changed.
+    snapshot: Snapshot,
+    json: String,
+    version: u32,
 }
 
 fn find(root: &HtmlElement, selector: &str) -> Result<Element, JsValue> {
@@ -79,10 +82,10 @@ impl Widget {
         let count = runner.runs().len();
         let selection = Selection::new(count, Layout::default_for(settings.preset, count));
         show_layout(&layout_bar, &selection)?;
-        let widget = Widget {
+        let snapshot = Snapshot::take(&settings, &runner, &Theme::light(), &UnitSystem::Natural);
+        let mut widget = Widget {
             settings,
             runner,
-            root,
             scene,
             plots,
             theme: Theme::light(),
@@ -91,8 +94,11 @@ impl Widget {
             layout_bar,
             dirty: true,
             last_readout_ms: f64::NEG_INFINITY,
-            shown: Readouts::default(),
+            snapshot,
+            json: String::new(),
+            version: 0,
         };
+        widget.refresh();
         Ok(widget)
     }
 
@@ -149,7 +155,10 @@ impl Widget {
         }
         if all || now_ms - self.last_readout_ms >= READOUT_MS {
             self.last_readout_ms = now_ms;
-            self.show_readouts()?;
+            self.refresh();
+        } else {
+            self.snapshot.follow(&self.runner);
+            self.publish();
         }
         self.dirty = false;
         Ok(())
@@ -160,45 +169,81 @@ impl Widget {
         self.runner.playing()
     }
 
-    /// Plays or pauses (the clock resyncs either way: no catch-up after a pause).
+    /// Plays or pauses (the clock resyncs either way: no catch-up after a pause); playing a
+    /// run that has ended replays it from its start.
     pub fn set_playing(&mut self, playing: bool) {
-        if playing && self.runner.position() >= 1.0 && self.settings.steps > 0 {
-            self.runner.scrub(0.0); // a finished fixed-length run plays again from the start
+        if playing {
+            self.runner.play();
+        } else {
+            self.runner.set_playing(false);
         }
-        self.runner.set_playing(playing);
-        self.dirty = true;
+        self.changed();
+    }
+
+    /// What the play button says it does: Pause while playing, Replay once the run has ended,
+    /// Play otherwise.
+    pub fn press_play(&mut self) {
+        let action = self.snapshot.play();
+        self.set_playing(action != PlayAction::Pause);
     }
 
     /// One physics step (or one recorded row when looking back).
     pub fn step(&mut self) {
         self.runner.set_playing(false);
         self.runner.step();
-        self.dirty = true;
+        self.changed();
     }
 
     /// One recorded row back.
     pub fn step_back(&mut self) {
         self.runner.step_back();
-        self.dirty = true;
+        self.changed();
     }
 
     /// Advances by one 60 Hz frame's worth of simulated time.
     pub fn one_frame(&mut self) {
         self.runner.set_playing(false);
         self.runner.one_frame(self.settings.speed);
-        self.dirty = true;
+        self.changed();
     }
 
-    /// Restarts every run from its release, keeping the settings.
+    /// Back to the release at tau = 0, paused, keeping the settings (open runs start again).
     pub fn reset(&mut self) -> Result<(), JsValue> {
-        self.restart(self.settings.clone()).map_err(js_error)
+        self.runner.rewind().map_err(js_error)?;
+        for plot in &mut self.plots {
+            plot.reset();
+        }
+        self.changed();
+        Ok(())
     }
 
     /// Moves the cursor to `fraction` (0..1) of the recorded run.
     pub fn scrub(&mut self, fraction: f64) {
         self.runner.set_playing(false);
         self.runner.scrub(fraction);
-        self.dirty = true;
+        self.changed();
+    }
+
+    /// Moves the cursor to recorded row `row` (the scrub slider's value), paused.
+    pub fn scrub_row(&mut self, row: u32) {
+        self.runner.scrub_row(row as usize);
+        self.changed();
+    }
+
+    /// Moves the cursor to time `tau` (an event's), paused.
+    pub fn seek(&mut self, tau: f64) {
+        self.runner.seek(tau);
+        self.changed();
+    }
+
+    /// The widget's state as JSON (see `snapshot.rs`): what every control shows.
+    pub fn snapshot(&self) -> String {
+        self.json.clone()
+    }
+
+    /// Goes up by one each time the snapshot changes, so the page redraws only then.
+    pub fn snapshot_version(&self) -> u32 {
+        self.version
     }
 
     /// The cursor's position in the recorded run (0..1).
@@ -209,18 +254,32 @@ impl Widget {
     /// Sets one named value from text (see `Settings::set`). On a bad value this throws an
     /// Error with a readable message and the last good run keeps going.
     pub fn set_param(&mut self, name: &str, value: &str) -> Result<(), JsValue> {
+        let refused = |e: SpringsError| -> JsValue {
+            js_sys::Error::new(&field_message(name, value, &e)).into()
+        };
         let mut next = self.settings.clone();
-        next.set(name, value).map_err(js_error)?;
+        next.set(name, value).map_err(refused)?;
         if name == "speed" {
             self.settings = next;
+            self.refresh();
             return Ok(());
         }
-        self.restart(next).map_err(js_error)
+        self.restart(next).map_err(refused)
     }
 
     /// Loads one of this chapter's thesis figures (`fig1.1`, `fig2.2`, `fig3.2`).
     pub fn load_preset(&mut self, id: &str) -> Result<(), JsValue> {
         self.set_param("preset", id)
+    }
+
+    /// Loads a preset run with `method` (a preset's companion button: the thesis's scheme).
+    pub fn load_preset_with(&mut self, id: &str, method: &str) -> Result<(), JsValue> {
+        let mut next = self.settings.clone();
+        next.set("preset", id)
+            .map_err(|e| JsValue::from(js_sys::Error::new(&field_message("preset", id, &e))))?;
+        next.set("method", method)
+            .map_err(|e| JsValue::from(js_sys::Error::new(&field_message("method", method, &e))))?;
+        self.restart(next).map_err(js_error)
     }
 
     /// The current text of one named value.
@@ -284,7 +343,7 @@ impl Widget {
             for plot in &mut self.plots {
                 plot.restyle();
             }
-            self.dirty = true;
+            self.changed(); // the readouts' colour keys follow the canvases
         }
         Ok(())
     }
@@ -301,8 +360,7 @@ impl Widget {
                 plot.reset();
                 plot.restyle();
             }
-            self.show_labels()?;
-            self.dirty = true;
+            self.changed(); // the readouts and their labels follow
         }
         Ok(())
     }
@@ -319,7 +377,7 @@ impl Widget {
     /// For benchmarks and tests: advances every open-ended run by `steps` steps at once.
     pub fn advance(&mut self, steps: u32) {
         self.runner.advance_live(u64::from(steps));
-        self.dirty = true;
+        self.changed();
     }
 }
 
@@ -376,31 +434,28 @@ impl Widget {
             plot.reset();
         }
         self.scene.reset();
+        self.changed();
+        Ok(())
+    }
+
+    /// Something changed: the canvases are due, and the snapshot is taken again now.
+    pub(super) fn changed(&mut self) {
         self.dirty = true;
-        Ok(())
+        self.refresh();
     }
 
-    fn show_readouts(&mut self) -> Result<(), JsValue> {
-        let next = readouts(self.runner.runs(), self.runner.view_tau(), &self.units);
-        for r in Readout::ALL {
-            if next.text(r) != self.shown.text(r) {
-                find(&self.root, &format!("[data-readout=\"{}\"]", r.name()))?
-                    .set_text_content(Some(next.text(r)));
-            }
-        }
-        self.shown = next;
-        Ok(())
+    /// Takes the whole snapshot again.
+    fn refresh(&mut self) {
+        self.snapshot = Snapshot::take(&self.settings, &self.runner, &self.theme, &self.units);
+        self.publish();
     }
 
-    /// Relabels the readouts whose label depends on the units (τ is t in seconds).
-    fn show_labels(&self) -> Result<(), JsValue> {
-        for r in Readout::ALL {
-            let value = find(&self.root, &format!("[data-readout=\"{}\"]", r.name()))?;
-            let label = value.previous_element_sibling();
-            if let Some(label) = label.filter(|l| l.tag_name().eq_ignore_ascii_case("dt")) {
-                label.set_text_content(Some(label_in(r, &self.units)));
-            }
+    /// Writes the snapshot's JSON; a new text is a new version.
+    fn publish(&mut self) {
+        let json = self.snapshot.to_json();
+        if json != self.json {
+            self.json = json;
+            self.version = self.version.wrapping_add(1);
         }
-        Ok(())
     }
 }

@@ -68,15 +68,6 @@ impl Widget {
         self.seek(tau);
     }
 
-    /// Moves the playback cursor to time `tau` (paused, as the scrub slider does).
-    fn seek(&mut self, tau: f64) {
-        let head = self.runner.head_tau();
-        let fraction = if head > 0.0 { tau / head } else { 1.0 };
-        self.runner.set_playing(false);
-        self.runner.scrub(fraction);
-        self.dirty = true;
-    }
-
     /// After a change of zoom on `plot`: its ranges refit from the data in the new window.
     fn zoomed(&mut self, plot: usize, changed: bool) {
         if let (true, Some(p)) = (changed, self.plots.get_mut(plot)) {

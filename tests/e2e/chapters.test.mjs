@@ -9,8 +9,8 @@ import { startSite, openPage, waitReady, canvasReport, SCREENSHOTS } from './har
 const CHAPTERS = [
   { id: 'intro', preset: 'fig0.2', expect: { a: '1', dt: '0.01', steps: '1257' } },
   { id: '1', preset: 'fig1.1', expect: { a: '0.3', dt: '0.01', steps: '3000' } },
-  { id: '2', preset: 'fig2.2', expect: { a: '0.001', dt: '0.005', steps: '35000', method: 'thesis' }, note: /swap/ },
-  { id: '3', preset: 'fig3.2', expect: { a: '0.5', dt: '0.001', steps: '30000', method: 'thesis' } },
+  { id: '2', preset: 'fig2.2', expect: { a: '0.001', dt: '0.005', steps: '35000', method: 'accurate' }, note: /swap/ },
+  { id: '3', preset: 'fig3.2', expect: { a: '0.5', dt: '0.001', steps: '30000', method: 'accurate' } },
   { id: 'closing', preset: 'all0.5', expect: { a: '0.5', dt: '0.001', steps: '30000' } },
 ];
 
@@ -28,8 +28,12 @@ async function tau(page, id) {
   return Number(await page.textContent(`${W(id)} [data-readout="tau"]`));
 }
 
+/** Whether the widget plays: its play button then offers to pause (a label that says what
+ * pressing does, so no aria-pressed beside it). */
 async function playing(page, id) {
-  return (await page.getAttribute(`${W(id)} [data-action="play"]`, 'aria-pressed')) === 'true';
+  const button = `${W(id)} [data-action="play"]`;
+  assert.equal(await page.getAttribute(button, 'aria-pressed'), null, 'the play button carries no aria-pressed');
+  return (await page.textContent(button)) === 'Pause';
 }
 
 async function setPlaying(page, id, on) {
@@ -86,13 +90,13 @@ for (const chapter of CHAPTERS) {
     await setPlaying(page, chapter.id, true);
     await enter(page, chapter.id, 'a', 'abc');
     const message = await page.textContent(`${W(chapter.id)} [data-error-for="a"]`);
-    assert.match(message, /a = "abc": must be a finite number/);
+    assert.equal(message, 'Amplitude a must be a number from −20 to 20; “abc” is not a number.');
     assert.equal(await page.getAttribute(`${W(chapter.id)} [data-param="a"]`, 'aria-invalid'), 'true');
     const before = await tau(page, chapter.id);
     await page.waitForTimeout(500);
     assert.ok((await tau(page, chapter.id)) > before, 'the last good run keeps going');
     await enter(page, chapter.id, 'dt', '0');
-    assert.match(await page.textContent(`${W(chapter.id)} [data-error-for="dt"]`), /dt = 0/);
+    assert.match(await page.textContent(`${W(chapter.id)} [data-error-for="dt"]`), /^Time step dτ must be a number from 0\.00001 to 0\.1, not 0\.$/);
     await enter(page, chapter.id, 'a', '0.2');
     assert.equal(await page.textContent(`${W(chapter.id)} [data-error-for="a"]`), '', 'a good value clears the message');
 
@@ -101,10 +105,15 @@ for (const chapter of CHAPTERS) {
   });
 }
 
-test('a NaN in the URL shows its message beside the control and the default run goes on', async () => {
+test('a NaN in the URL: the field shows the value in use, the note says why, the default run goes on', async () => {
   const { page, problems, context } = await openPage(site.browser, `${site.origin}/?chapter=1&a=NaN&dt=0.02`);
   await waitReady(page);
-  assert.match(await page.textContent(`${W('1')} [data-error-for="a"]`), /a = "NaN"/);
+  const inUse = await page.evaluate(() => window.relativisticSprings.widget('1').param('a'));
+  assert.equal(await page.inputValue(`${W('1')} [data-param="a"]`), inUse, 'the field shows the amplitude in use');
+  assert.notEqual(await page.getAttribute(`${W('1')} [data-param="a"]`, 'aria-invalid'), 'true');
+  assert.equal(await page.textContent(`${W('1')} [data-error-for="a"]`), '');
+  assert.equal(await page.textContent(`${W('1')} .url-note [data-ignored="a"]`),
+    'Amplitude a must be a number from −20 to 20; “NaN” is not a finite number.');
   assert.equal(await page.inputValue(`${W('1')} [data-param="dt"]`), '0.02', 'the valid value is taken');
   await setPlaying(page, '1', true);
   const t0 = await tau(page, '1');

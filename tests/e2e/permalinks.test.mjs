@@ -71,18 +71,23 @@ test('unknown and invalid parameters are ignored with a visible note saying whic
   await waitReady(page);
   const note = `${W('2')} .url-note`;
   assert.equal(await page.isVisible(note), true, 'the note is shown');
-  const items = await page.$$eval(`${note} li`, (lis) => lis.map((li) => li.textContent));
-  const about = (name) => items.find((t) => t.startsWith(`${name} =`) && !t.includes('more than once'));
-  assert.match(about('a') ?? '', /abc.*number/, items.join('\n'));
-  assert.match(about('dt') ?? '', /dt = .*0/, items.join('\n'));
+  const listed = await page.$$eval(`${note} li`, (lis) => lis.map((li) => [li.dataset.ignored, li.textContent]));
+  const items = listed.map(([, t]) => t);
+  const about = (name) => listed.find(([n, t]) => n === name && !t.includes('more than once'))?.[1];
+  assert.equal(about('a'), 'Amplitude a must be a number from −20 to 20; “abc” is not a number.', items.join('\n'));
+  assert.equal(about('dt'), 'Time step dτ must be a number from 0.00001 to 0.1, not 0.', items.join('\n'));
   assert.match(about('colour') ?? '', /not a setting of this chapter/);
   assert.match(about('method') ?? '', /rk4.*offers accurate, thesis/);
   assert.match(about('stiffness') ?? '', /not a setting of this chapter/, 'chapter 2 has no stiffness control');
   assert.ok(items.some((t) => t.includes('more than once')), 'the repeated a is reported');
   assert.equal(items.length, 6, items.join('\n'));
-  assert.match(await page.textContent(`${W('2')} [data-error-for="dt"]`), /dt/, 'the message also shows beside the control');
-  // The ignored values left the defaults in force, and the run goes on.
-  assert.notEqual(await value(page, '2', 'dt'), '0');
+  // The ignored values left the defaults in force, each field shows the value in use (not
+  // emptied, not marked invalid), and the run goes on.
+  for (const name of ['a', 'dt']) {
+    const inUse = await page.evaluate((n) => window.relativisticSprings.widget('2').param(n), name);
+    assert.equal(await value(page, '2', name), inUse, `${name} shows the value in use`);
+    assert.notEqual(await page.getAttribute(`${W('2')} [data-param="${name}"]`, 'aria-invalid'), 'true');
+  }
   await page.screenshot({ path: `${SCREENSHOTS}/permalinks-ignored.png` });
   await page.click(`${note} .url-note-close`);
   assert.equal(await page.$(note), null, 'the note can be dismissed');

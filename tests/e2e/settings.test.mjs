@@ -33,7 +33,7 @@ test('every control the page offers is a setting the core takes, and every setti
           refused.push(`${name}: ${err.message}`);
         }
       }
-      const readouts = [...root.querySelectorAll('[data-readout]')].map((e) => e.dataset.readout);
+      const readouts = [...new Set([...root.querySelectorAll('[data-readout]')].map((e) => e.dataset.readout))];
       const described_readouts = handle.description().readouts.map((r) => r.name);
       return { controls, settings: described.settings, refused, readouts, described_readouts };
     }, id);
@@ -43,7 +43,14 @@ test('every control the page offers is a setting the core takes, and every setti
     assert.deepEqual(report.refused, [], `chapter ${id}: the core takes every offered setting`);
     const withControls = report.settings.filter((n) => n !== 'preset');
     assert.deepEqual([...report.controls].sort(), [...withControls].sort(), `chapter ${id}: one control per setting`);
-    assert.deepEqual(report.readouts, report.described_readouts, `chapter ${id}: the readouts are the described ones`);
+    // One run shows its list, several a table: either way described readouts only, and the
+    // time, energy change, both periods and the top speed always.
+    for (const name of report.readouts) {
+      assert.ok(report.described_readouts.includes(name), `chapter ${id} shows readout ${name}, which the description does not name`);
+    }
+    for (const name of ['tau', 'denergy', 'period', 'exact', 'vmax']) {
+      assert.ok(report.readouts.includes(name), `chapter ${id} shows ${name}`);
+    }
   }
   assert.deepEqual(problems.filter((p) => !p.includes('willReadFrequently')), []);
   await context.close();

@@ -33,9 +33,9 @@ function fakeWidget() {
     set_param(name, value) {
       const x = Number(value);
       if ((name === 'a' || name === 'speed') && !(value.trim() !== '' && Number.isFinite(x))) {
-        throw new Error(`${name} = ${JSON.stringify(value)}: must be a finite number`);
+        throw new Error(`Amplitude ${name} must be a number; “${value}” is not a number.`);
       }
-      if (name === 'dt' && !(x > 0 && x <= 0.1)) throw new Error(`dt = ${JSON.stringify(value)}: must be a finite number in (0, 0.1]`);
+      if (name === 'dt' && !(x > 0 && x <= 0.1)) throw new Error(`Time step dτ must be a number from 0.00001 to 0.1, not ${value}.`);
       if (name === 'preset' && value !== 'fig2.2') throw new Error(`preset = ${JSON.stringify(value)}: must be one of fig2.2`);
       values[name] = value;
       applied.push(name);
@@ -107,7 +107,7 @@ test('restoring values applies the preset first, and reports refused and unknown
   const ignored = restoreValues(widget, { a: '0.02', dt: '0', colour: 'red', preset: 'fig2.2', method: 'thesis' }, CH2, PAGE);
   assert.deepEqual(widget.applied, ['preset', 'a', 'method']);
   assert.deepEqual(ignored.map((i) => [i.name, i.control]), [['dt', true], ['colour', false]]);
-  assert.equal(describeIgnored(ignored[0]), 'dt = "0": must be a finite number in (0, 0.1]');
+  assert.equal(describeIgnored(ignored[0]), 'Time step dτ must be a number from 0.00001 to 0.1, not 0.', 'the widget\'s sentence as it is');
   assert.equal(describeIgnored(ignored[1]), 'colour = "red": not a setting of this chapter (it has a, dt, method, preset, speed)');
   assert.deepEqual(widgetState('2', widget).values, { a: '0.02', dt: '0.005', method: 'thesis', preset: 'fig2.2' });
 });
@@ -117,7 +117,7 @@ test('a markup payload stays a plain string in the ignored list', () => {
   const s = parseQuery(`?chapter=2&${new URLSearchParams({ a: payload })}`, PAGE);
   const ignored = restoreValues(fakeWidget(), s.values, CH2, PAGE);
   assert.equal(ignored.length, 1);
-  assert.equal(describeIgnored(ignored[0]), `a = ${JSON.stringify(payload)}: must be a finite number`);
+  assert.equal(describeIgnored(ignored[0]), `Amplitude a must be a number; “${payload}” is not a number.`);
 });
 
 test('the embed snippet escapes the link and title, and can leave out the resizer script', async () => {

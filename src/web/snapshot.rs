@@ -1,0 +1,292 @@
+//! The widget's state in one snapshot, taken from the settings and the runner on every change
+//! and frame: whether it plays or has ended (so what the play button does), the cursor and its
+//! place in the recording, every setting's value, the presets and which is loaded, the note,
+//! the runs shown (labels, colours, dashes), their readouts and their events up to the cursor.
+//! The page draws every control, label and readout from it (`to_json`, read by `www/`), so no
+//! control keeps a state of its own that could disagree with the runs.
+
+use crate::charts::Theme;
+use crate::experiment::Experiment;
+use crate::number::compact;
+use crate::params::Method;
+
+use super::description::chapter_settings;
+use super::event_list::listed;
+use super::json::{array, boolean, number, object, text};
+use super::display_units::UnitSystem;
+use super::readout::{readout_table, Readout, ReadoutTable};
+use super::runner::Runner;
+use super::settings::Settings;
+
+/// What pressing the play button does, which is also its label.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum PlayAction {
+    /// Plays on from the cursor.
+    Play,
+    /// Pauses.
+    Pause,
+    /// Plays the finished run again from its start.
+    Replay,
+}
+
+impl PlayAction {
+    /// The button's label.
+    pub fn label(self) -> &'static str {
+        match self {
+            PlayAction::Play => "Play",
+            PlayAction::Pause => "Pause",
+            PlayAction::Replay => "Replay",
+        }
+    }
+}
+
+/// One preset button: a table experiment run with one method.
+#[derive(Debug, Clone, PartialEq)]
+pub struct PresetButton {
+    /// The preset's id (`fig2.2`).
+    pub id: &'static str,
+    /// Its visible label.
+    pub label: String,
+    /// Its full name for assistive technology.
+    pub name: String,
+    /// The method it loads the preset with.
+    pub method: Method,
+    /// Whether this preset with this method is what runs now.
+    pub pressed: bool,
+}
+
+/// One run as the legend, the readouts and the CSV menu name it.
+#[derive(Debug, Clone, PartialEq)]
+pub struct RunKey {
+    /// Its label.
+    pub label: String,
+    /// Its palette colour (the plots' index) and that colour as CSS.
+    pub colour: usize,
+    /// The colour as CSS (`#0072b2`).
+    pub css: String,
+    /// Drawn dashed (a comparison run).
+    pub dashed: bool,
+    /// Its release: where mass 1 starts (a) and, for the two-mass models, mass 2 (the first row
+    /// of its CSV).
+    pub a: f64,
+    /// Where mass 2 starts (the two-mass models only).
+    pub x2: Option<f64>,
+}
+
+/// One event listed at the cursor.
+#[derive(Debug, Clone, PartialEq)]
+pub struct EventItem {
+    /// The run it happened in.
+    pub run: usize,
+    /// When.
+    pub tau: f64,
+    /// The core's sentence for it.
+    pub text: String,
+}
+
+/// Everything the page shows of one widget.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Snapshot {
+    /// Playback is on.
+    pub playing: bool,
+    /// Nothing is left to play: pressing play replays.
+    pub ended: bool,
+    /// The cursor's time.
+    pub tau: f64,
+    /// The cursor's row in the recording, and the rows recorded (the scrub thumb's place).
+    pub row: usize,
+    /// Rows recorded.
+    pub rows: usize,
+    /// Every setting of the chapter and its text (presets excepted).
+    pub values: Vec<(&'static str, String)>,
+    /// The playback speed in words ("2 τ per second").
+    pub speed_text: String,
+    /// The loaded preset's id, or "".
+    pub preset: &'static str,
+    /// The chapter's preset buttons.
+    pub presets: Vec<PresetButton>,
+    /// What the reader should know about the loaded preset and the method shown, or "".
+    pub note: String,
+    /// The runs shown, main run first.
+    pub runs: Vec<RunKey>,
+    /// Their readouts at the cursor.
+    pub readouts: ReadoutTable,
+    /// Their events up to the cursor, by time.
+    pub events: Vec<EventItem>,
+    /// The readouts are in SI units (time t in seconds, not τ).
+    pub units_si: bool,
+}
+
+fn css(theme: &Theme, colour: usize) -> String {
+    let c = theme.colour(colour);
+    format!("#{:02x}{:02x}{:02x}", c.0, c.1, c.2)
+}
+
+/// The buttons of a chapter's presets: each preset with the method the page runs it with,
+/// and, where the thesis used another, a companion button with the thesis's own.
+fn preset_buttons(settings: &Settings) -> Vec<PresetButton> {
+    let now = settings.preset.map(|p| p.id);
+    let method = settings.params.method;
+    let button = |e: &'static Experiment, m: Method, label: String, name: String| PresetButton {
+        id: e.id,
+        label,
+        name,
+        method: m,
+        pressed: now == Some(e.id) && method == m,
+    };
+    let mut out = Vec::new();
+    for e in settings.chapter.presets() {
+        let Some(page) = e.page else { continue };
+        let main = e.button_label();
+        out.push(button(e, page.method, main.clone(), main.clone()));
+        if e.thesis_method == Some(Method::Thesis) && page.method != Method::Thesis {
+            let name = format!("{main} with the thesis's scheme");
+            out.push(button(
+                e,
+                Method::Thesis,
+                "with the thesis's scheme".into(),
+                name,
+            ));
+        }
+    }
+    out
+}
+
+impl Snapshot {
+    /// The state of a widget with `settings` whose runs are `runner`'s, its run colours those
+    /// of `theme` (the canvases').
+    pub fn take(
+        settings: &Settings,
+        runner: &Runner,
+        theme: &Theme,
+        units: &UnitSystem,
+    ) -> Snapshot {
+        let mut s = Snapshot {
+            playing: false,
+            ended: false,
+            tau: 0.0,
+            row: 0,
+            rows: 1,
+            values: chapter_settings(settings.chapter)
+                .into_iter()
+                .filter(|&n| n != "preset")
+                .map(|n| (n, settings.get(n)))
+                .collect(),
+            speed_text: format!("{} τ per second", compact(settings.speed)),
+            preset: settings.preset.map_or("", |p| p.id),
+            presets: preset_buttons(settings),
+            note: settings.preset_note(),
+            runs: runner
+                .runs()
+                .iter()
+                .enumerate()
+                .map(|(i, r)| RunKey {
+                    label: r.spec().label.clone(),
+                    colour: i,
+                    css: css(theme, i),
+                    dashed: r.spec().comparison,
+                    a: r.params().a,
+                    x2: r.params().is_two_mass().then(|| r.params().release_x2()),
+                })
+                .collect(),
+            readouts: readout_table(runner.runs(), runner.view_tau(), units),
+            units_si: units.is_si(),
+            events: Vec::new(),
+        };
+        s.follow(runner);
+        s.events = listed(runner.runs(), s.tau)
+            .into_iter()
+            .map(|l| EventItem {
+                run: l.run,
+                tau: l.event.tau,
+                text: l.sentence(),
+            })
+            .collect();
+        s
+    }
+
+    /// Follows the runner's playback and cursor only (between full snapshots while playing:
+    /// the readouts and events are refreshed a few times a second, the cursor every frame).
+    pub fn follow(&mut self, runner: &Runner) {
+        self.playing = runner.playing();
+        self.ended = runner.ended();
+        self.tau = runner.view_tau();
+        (self.row, self.rows) = runner.cursor_row();
+    }
+
+    /// What pressing the play button does now.
+    pub fn play(&self) -> PlayAction {
+        if self.playing {
+            PlayAction::Pause
+        } else if self.ended {
+            PlayAction::Replay
+        } else {
+            PlayAction::Play
+        }
+    }
+
+    /// The snapshot as the JSON text the page reads.
+    pub fn to_json(&self) -> String {
+        let values: Vec<(&str, String)> = self.values.iter().map(|(n, v)| (*n, text(v))).collect();
+        let presets = self.presets.iter().map(|p| {
+            object(&[
+                ("id", text(p.id)),
+                ("label", text(&p.label)),
+                ("name", text(&p.name)),
+                ("method", text(p.method.as_str())),
+                ("pressed", boolean(p.pressed)),
+            ])
+        });
+        let runs = self.runs.iter().map(|r| {
+            object(&[
+                ("label", text(&r.label)),
+                ("colour", r.colour.to_string()),
+                ("css", text(&r.css)),
+                ("dashed", boolean(r.dashed)),
+                ("a", number(r.a)),
+                ("x2", r.x2.map_or_else(|| "null".to_string(), number)),
+            ])
+        });
+        let events = self.events.iter().map(|e| {
+            object(&[
+                ("run", e.run.to_string()),
+                ("tau", number(e.tau)),
+                ("text", text(&e.text)),
+            ])
+        });
+        object(&[
+            ("playing", boolean(self.playing)),
+            ("ended", boolean(self.ended)),
+            ("play", text(self.play().label())),
+            ("tau", number(self.tau)),
+            ("row", self.row.to_string()),
+            ("rows", self.rows.to_string()),
+            ("values", object(&values)),
+            ("speedText", text(&self.speed_text)),
+            ("preset", text(self.preset)),
+            ("presets", array(presets)),
+            ("note", text(&self.note)),
+            ("runs", array(runs)),
+            ("readouts", self.readouts_json()),
+            ("events", array(events)),
+        ])
+    }
+
+    fn readouts_json(&self) -> String {
+        let one = self.runs.len() == 1;
+        let columns = self.readouts.columns.iter().map(|c| {
+            let label = match c {
+                Readout::Tau if self.units_si => "t",
+                c if one => c.label(),
+                c => c.header(),
+            };
+            object(&[("name", text(c.name())), ("label", text(label))])
+        });
+        let rows = self
+            .readouts
+            .rows
+            .iter()
+            .map(|cells| array(cells.iter().map(|c| text(c))));
+        object(&[("columns", array(columns)), ("rows", array(rows))])
+    }
+}
