@@ -182,8 +182,9 @@ test('a click on a time plot moves the playback cursor there, and so do the keys
     [`${W('1')} [data-readout="tau"]`, expected]);
   const clicked = await tau(page, '1');
   assert.ok(Math.abs(clicked - expected) < 0.02 * (full[1] - full[0]), `τ readout ${clicked}, clicked at ${expected}`);
-  const thumb = Number(await page.inputValue(`${W('1')} [data-action="scrub"]`));
-  assert.ok(Math.abs(thumb / 1000 - clicked / end) < 0.01, `the scrub thumb follows: ${thumb}`);
+  // The thumb's value is the cursor's row in the recording (rows evenly spaced in τ here).
+  const thumb = await page.$eval(`${W('1')} [data-action="scrub"]`, (s) => Number(s.value) / Number(s.max));
+  assert.ok(Math.abs(thumb - clicked / end) < 0.01, `the scrub thumb follows: ${thumb}`);
   // The crosshair shows each run's value there (before the cursor: nothing is drawn after it).
   await page.mouse.move(p.x - 40, p.y);
   const readout = `${plot('1', 'velocity')} .crosshair`;
