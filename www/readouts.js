@@ -38,7 +38,7 @@ function table(state) {
 
 /** The shape of the readouts: rebuilt when it changes, else only the texts are updated. */
 function shape(state) {
-  return `${state.readouts.columns.map((c) => c.name).join(",")}|${state.runs.map((r) => r.label).join("|")}`;
+  return `${state.readouts.columns.map((c) => `${c.name}:${c.label}`).join(",")}|${state.runs.map((r) => r.label).join("|")}`;
 }
 
 /** Draws the readouts of `state` into `box`. */

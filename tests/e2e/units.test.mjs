@@ -21,9 +21,18 @@ async function shown(page, chapter) {
     const readout = (name) => root.querySelector(`[data-readout="${name}"]`).textContent;
     const labels = JSON.parse(root.querySelector('canvas.axes').dataset.labels ?? '[]');
     return {
-      tauLabel: root.querySelector('[data-readout="tau"]').previousElementSibling.textContent,
+      // One run reads as a list (the label beside its value), several as a table (the label
+      // heads the column).
+      tauLabel: (() => {
+        const cell = root.querySelector('[data-readout="tau"]');
+        if (cell.tagName === 'DD') return cell.previousElementSibling.textContent;
+        const table = cell.closest('table');
+        const index = [...cell.parentElement.children].indexOf(cell);
+        return table.querySelector('thead tr').children[index].textContent;
+      })(),
       tau: readout('tau'),
-      energy: readout('energy'),
+      energy: root.querySelector('[data-readout="energy"]')?.textContent ?? null,
+      denergy: readout('denergy'),
       exact: readout('exact'),
       titles: labels.filter((l) => l.kind === 'x-title' || l.kind === 'y-title').map((l) => l.text),
       scale: JSON.parse(root.querySelector('canvas.scene').dataset.scene).lanes[0].scale,
@@ -52,7 +61,10 @@ test('the units switch shows readouts, axis titles and the scale bar in SI', asy
   assert.equal(si.tauLabel, 't');
   assert.match(si.tau, / s$/);
   assert.match(si.exact, /^7\.38068 s \(/, 'at 1 kg on 1 N/m, t0 = 1 s');
-  assert.match(si.energy, /^1\.348\d*×10¹⁷ J$/, `E = γ + x²/2 = 1.5 m c² = 1.348×10¹⁷ J at release: ${si.energy}`);
+  // Chapter 1 shows two runs: a table with the energy change, in joules (E itself, γ + x²/2 =
+  // 1.5 m c² = 1.348×10¹⁷ J at release, is in the list of a single run).
+  assert.equal(si.energy, null);
+  assert.match(si.denergy, / J$/, si.denergy);
   // A large axis puts its power of ten after the unit: "position x (m) (×10⁸)".
   assert.ok(si.titles.includes('time t (s)') && si.titles.some((t) => t.startsWith('position x (m)')), si.titles.join(' | '));
   // The scale bar: a round length in metres, on the same track (x0 = c × 1 s per unit of x).
