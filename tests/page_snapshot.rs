@@ -5,8 +5,8 @@
 
 use relativistic_springs::analysis::crossings::{envelope, periods, zero_crossings_with_velocity};
 use relativistic_springs::analysis::exact::two_mass_relativistic_period;
-use relativistic_springs::experiment::Chapter;
 use relativistic_springs::charts::Theme;
+use relativistic_springs::experiment::Chapter;
 use relativistic_springs::web::display_units::UnitSystem;
 use relativistic_springs::web::runner::Runner;
 use relativistic_springs::web::settings::Settings;
@@ -39,7 +39,13 @@ impl Page {
     }
 
     fn state(&self) -> Value {
-        let json = Snapshot::take(&self.settings, &self.runner, &Theme::light(), &UnitSystem::Natural).to_json();
+        let json = Snapshot::take(
+            &self.settings,
+            &self.runner,
+            &Theme::light(),
+            &UnitSystem::Natural,
+        )
+        .to_json();
         serde_json::from_str(&json).expect("the snapshot is JSON")
     }
 

@@ -150,7 +150,9 @@ mod tests {
         let picks = crate::web::selection::all(r.runs());
         let c = picks[2];
         let plain = || {
-            let points = c.run.xy(crate::trace::Column::Tau, crate::trace::Column::X1);
+            let points = c
+                .run
+                .xy(crate::trace::Column::Tau, crate::trace::Column::X1);
             let series = Series::new("c", points, SeriesStyle::solid(2)).of_run(c.id);
             Figure::new("x", "τ", "x").with_series(series)
         };

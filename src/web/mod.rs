@@ -14,11 +14,11 @@ pub mod export;
 pub mod figures;
 mod figures_analysis;
 mod figures_spacetime;
-pub mod plot_figure;
-pub mod plot_units;
-pub mod plot_nav;
 pub mod json;
 pub mod messages;
+pub mod plot_figure;
+pub mod plot_nav;
+pub mod plot_units;
 pub mod readout;
 pub mod recording;
 pub mod runner;
@@ -27,8 +27,8 @@ pub mod scene_layout;
 pub mod selection;
 pub mod setting_specs;
 pub mod settings;
-pub mod track;
 pub mod snapshot;
+pub mod track;
 
 #[cfg(target_arch = "wasm32")]
 mod bench;

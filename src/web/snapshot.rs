@@ -11,9 +11,9 @@ use crate::number::compact;
 use crate::params::Method;
 
 use super::description::chapter_settings;
+use super::display_units::UnitSystem;
 use super::event_list::listed;
 use super::json::{array, boolean, number, object, text};
-use super::display_units::UnitSystem;
 use super::readout::{readout_table, Readout, ReadoutTable};
 use super::runner::Runner;
 use super::settings::Settings;

@@ -55,7 +55,10 @@ fn the_layers_above_the_core_step_runs_only_through_the_run_type() {
     let users = ["cli/simulate.rs", "figures/runs.rs", "web/runner.rs"];
     for user in users {
         let (_, source) = files.iter().find(|(f, _)| f == user).expect(user);
-        assert!(source.contains("Run::new("), "{user} records its runs with Run");
+        assert!(
+            source.contains("Run::new("),
+            "{user} records its runs with Run"
+        );
     }
     let found = own_loops(&files);
     assert!(found.is_empty(), "{}", found.join("\n"));
