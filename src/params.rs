@@ -363,7 +363,7 @@ fn check_speed(name: &'static str, v: f64) -> Result<(), SpringsError> {
         Err(SpringsError::invalid(
             name,
             v,
-            format!("must be a speed strictly between -1 and 1 (a fraction of light speed)"),
+            "must be a speed strictly between -1 and 1 (a fraction of light speed)".to_string(),
         ))
     }
 }

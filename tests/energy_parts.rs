@@ -78,6 +78,7 @@ fn the_classical_split_is_a_squared_over_two_cos_squared_and_sin_squared() {
 }
 
 #[test]
+#[allow(clippy::needless_range_loop)] // the row indexes both the trace and the energy column
 fn the_relativistic_split_adds_up_to_h_minus_one_and_stays() {
     let p = params(Model::Relativistic, 1.0, 0.01);
     let r = run(p.clone(), 3000);

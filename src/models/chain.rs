@@ -69,6 +69,7 @@ impl Chain {
     /// significant digits. A chain shorter than [`Chain::shortest_length`] allows no step of at
     /// least `min_dt`, the smallest step runs may take, whatever its beads; a longer one may
     /// have too many beads, and the message names how many it may have.
+    #[allow(clippy::neg_cmp_op_on_partial_ord)] // the negations refuse NaN (see below)
     pub fn check_step(&self, dt: f64, min_dt: f64) -> Result<(), SpringsError> {
         let shortest = Chain::shortest_length(min_dt);
         // Negated comparisons, so that a NaN is refused too.

@@ -297,7 +297,7 @@ pub fn half_period(runs: &[Pick], tau: f64) -> Figure {
             .with_marker(Marker::Circle)
             .with_width(1.5)
     };
-    let measured: Vec<(String, Vec<(f64, f64)>, SeriesStyle)> = runs
+    let measured: Vec<(String, Curve2, SeriesStyle)> = runs
         .iter()
         .map(|p| {
             let points = half_periods(&crossings(p.run, tau));

@@ -253,6 +253,8 @@ fn lane(width: f64, top: f64, wide: bool, spec: &LaneSpec) -> LaneLayout {
 #[cfg(test)]
 mod tests {
     use super::*;
+    // The masses stay at least 14 px across (checked when the tests compile).
+    const _: () = assert!(MASS_D >= 14.0);
     use crate::params::Params;
 
     const WIDTHS: [f64; 5] = [160.0, 370.0, 599.0, 800.0, 1340.0];
@@ -282,7 +284,6 @@ mod tests {
                 span >= 0.8 * (lane.track.right - lane.track.left - MASS_D - 4.0),
                 "{width}"
             );
-            assert!(MASS_D >= 14.0);
         }
     }
 

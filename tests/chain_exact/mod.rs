@@ -104,6 +104,7 @@ fn jacobi(mut a: Vec<Vec<f64>>) -> (Vec<f64>, Vec<Vec<f64>>) {
 }
 
 /// One Jacobi rotation in the (p, r) plane that zeroes a[p][r], applied to a and accumulated in v.
+#[allow(clippy::needless_range_loop)] // a Jacobi rotation reads clearest with both indices
 fn rotate(a: &mut [Vec<f64>], v: &mut [Vec<f64>], p: usize, r: usize) {
     let theta = (a[r][r] - a[p][p]) / (2.0 * a[p][r]);
     // The smaller root of t^2 + 2 theta t - 1 = 0 (the smaller rotation); signum(0) = 1.
