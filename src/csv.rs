@@ -109,6 +109,33 @@ pub fn trace_csv(trace: &Trace, columns: &[Column]) -> String {
     String::from_utf8(out).unwrap_or_default()
 }
 
+/// The CSV of a recorded chain run, with the columns `springs simulate --model chain` writes:
+/// [`CHAIN_COLUMNS`], then [`ENERGY_SPLIT`]. A row records the masses' velocities and the
+/// conserved total, so the masses' energy is (v1² + v2²)/2 (Newtonian) and the spring's the
+/// total less it.
+pub fn chain_trace_csv(trace: &Trace) -> String {
+    let mut names: Vec<&str> = CHAIN_COLUMNS.iter().map(|c| c.as_str()).collect();
+    names.extend(ENERGY_SPLIT);
+    let data: Vec<&[f64]> = CHAIN_COLUMNS.iter().map(|&c| trace.column(c)).collect();
+    let (v1, v2, energy) = (
+        trace.column(Column::V1),
+        trace.column(Column::V2),
+        trace.column(Column::Energy),
+    );
+    let mut out: Vec<u8> = Vec::with_capacity(32 + trace.len() * names.len() * 22);
+    let mut row = Vec::with_capacity(names.len());
+    // Writing to a Vec cannot fail, and the CSV writer writes only ASCII.
+    let _ = write_header(&mut out, &names);
+    for i in 0..trace.len() {
+        row.clear();
+        row.extend(data.iter().map(|column| column[i]));
+        let masses = 0.5 * (v1[i] * v1[i] + v2[i] * v2[i]);
+        row.extend([masses, energy[i] - masses]);
+        let _ = write_row(&mut out, &row);
+    }
+    String::from_utf8(out).unwrap_or_default()
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -154,6 +154,12 @@ impl Simulation {
         self.engine.energy_split()
     }
 
+    /// The chain's displacements now, mass 1 first, then the beads, then mass 2 (`None` for
+    /// the other models).
+    pub fn chain_positions(&self) -> Option<&[f64]> {
+        self.engine.chain_positions()
+    }
+
     /// The state at a time inside the last step from the engine's continuous extension (the
     /// adaptive two-mass method's; `None` for engines without one, and outside the last step).
     pub fn sample_at(&self, tau: f64) -> Option<Sample> {

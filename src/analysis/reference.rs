@@ -1,8 +1,10 @@
 //! The reference period a run is measured against (the exact period where one exists, the
-//! undelayed one for the delayed models, the lowest mode's for the chain), and the amplitude a
+//! undelayed one for the delayed models at L = 0, model R's small-amplitude mode with a rest
+//! length, the lowest mode's for the chain), and the amplitude a
 //! conserved energy implies, at which that period is taken.
 
 use super::chain_modes::lowest_frequency;
+use super::delay_mode::constant_delay_root;
 use super::exact::{
     classical_period, coupled_period, relativistic_period, rest_frame_lab_period,
     two_mass_relativistic_period, two_mass_rest_frame_lab_period,
@@ -17,6 +19,12 @@ pub fn reference_period(params: &Params, amp: f64) -> (f64, &'static str) {
         Model::Classical => (classical_period(), "2π"),
         Model::Relativistic if rest => (rest_frame_lab_period(amp), "exact, rest-frame"),
         Model::Relativistic => (relativistic_period(amp), "exact T₁(a)"),
+        // Model R (docs/physics.md §Model R): at a << L the delay is nearly L and the swing
+        // goes as exp(s tau), s the root of s^2 + 1 + exp(-s L) = 0; its period is 2 pi / Im s.
+        Model::Delayed if params.length > 0.0 => (
+            std::f64::consts::TAU / constant_delay_root(params.length).im,
+            "2π/ω, model R's mode at small a",
+        ),
         Model::Delayed => (coupled_period(), "undelayed 2π/√2"),
         Model::Combined if rest => (
             two_mass_rest_frame_lab_period(amp),
@@ -54,6 +62,27 @@ pub fn amplitude_from_energy(params: &Params, energy: f64) -> Option<f64> {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// Model R's reference is its own mode, not the undelayed 2π/√2: at L = 0.5 the root
+    /// s = 0.209083520250806 + 1.32441341474968 i (docs/physics.md §Model R, computed
+    /// independently) gives 2π/1.32441341474968; at L = 0 the thesis's model keeps 2π/√2.
+    #[test]
+    fn model_r_is_measured_against_its_own_mode() {
+        let with = |length| Params {
+            model: Model::Delayed,
+            a: 0.01,
+            length,
+            ..Params::default()
+        };
+        let (period, what) = reference_period(&with(0.5), 0.01);
+        assert!(
+            (period - std::f64::consts::TAU / 1.324_413_414_749_68).abs() < 1e-12,
+            "{period}"
+        );
+        assert!(what.contains("model R"), "{what}");
+        let (period, what) = reference_period(&with(0.0), 0.01);
+        assert_eq!((period, what), (coupled_period(), "undelayed 2π/√2"));
+    }
     use crate::simulation::Simulation;
 
     /// The amplitude from the release energy against the largest |x| an independent accurate

@@ -149,6 +149,10 @@ impl Engine for ChainVerlet {
         Some(self.chain.energy(&self.x, &self.v))
     }
 
+    fn chain_positions(&self) -> Option<&[f64]> {
+        Some(&self.x)
+    }
+
     fn sample(&self) -> Sample {
         let energy = self.chain.energy(&self.x, &self.v).total();
         self.watch().newtonian_sample(energy)

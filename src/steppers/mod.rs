@@ -115,6 +115,11 @@ pub trait Engine {
     fn energy_split(&self) -> Option<EnergySplit> {
         None
     }
+    /// For the chain: the displacements of every point now, mass 1, the beads, mass 2
+    /// (`None` for models without beads). The page draws the spring's coil through them.
+    fn chain_positions(&self) -> Option<&[f64]> {
+        None
+    }
     /// The state at a time inside the last step from the engine's continuous extension, for
     /// engines that have one (`None` otherwise, and outside the last step).
     fn sample_at(&self, _tau: f64) -> Option<Sample> {
