@@ -38,7 +38,11 @@ fn every_preset_the_page_offers_comes_from_the_table_and_reproduces_it() {
                     "{what}"
                 );
                 assert_eq!((p.dt, p.method), (entry.dt, page.method), "{what}");
-                assert_eq!((p.x2, p.v1, p.v2), (None, 0.0, 0.0), "{what}");
+                // The release as the table's entry makes it: at rest, or kicked (chapter 4),
+                // on the entry's spring (its rest length, the chain's beads).
+                let want = entry.params(release, page.method);
+                assert_eq!((p.x2, p.v1, p.v2), (want.x2, want.v1, want.v2), "{what}");
+                assert_eq!((p.length, p.beads), (want.length, want.beads), "{what}");
                 assert_eq!(run.label, Experiment::label(release), "{what}");
                 assert_eq!(s.steps, entry.steps(release), "{what}");
                 assert!(!run.comparison, "{what}");
@@ -67,13 +71,24 @@ fn the_core_takes_every_setting_and_every_offered_choice() {
             let text = s.get(spec.name);
             s.set(spec.name, &text)
                 .unwrap_or_else(|e| panic!("{chapter:?} {}: {e}", spec.name));
-            if let Input::Choice(choices) = spec.input {
+            if let Input::Choice(own) = spec.input {
+                // The setting's own menu, and the chapter's where it has one of its own.
+                let choices = own.iter().chain(chapter.choices(spec.name).unwrap_or(&[]));
                 for (value, _) in choices {
                     let known = match spec.name {
                         "method" => value.parse::<Method>().is_ok(),
                         _ => value.parse::<Stiffness>().is_ok(),
                     };
                     assert!(known, "{}: {value}", spec.name);
+                }
+                // What the chapter's own menu offers, the chapter's widget takes.
+                for (value, _) in chapter.choices(spec.name).unwrap_or(&[]) {
+                    let taken = s.clone().set(spec.name, value);
+                    assert!(
+                        taken.is_ok(),
+                        "{chapter:?} {}: {value}: {taken:?}",
+                        spec.name
+                    );
                 }
             }
         }

@@ -22,12 +22,15 @@ function rangeAttrs(slider) {
   return { min: String(slider.min), max: String(slider.max), step: String(slider.step) };
 }
 
-/** The control of one parameter setting: a text field (and slider) or a menu, with its error slot. */
-function field(setting) {
+/**
+ * The control of one parameter setting: a text field (and slider) or a menu, with its error
+ * slot. `choices`, when given, are the chapter's own values for the menu.
+ */
+function field(setting, choices = setting.choices) {
   const { name, label } = setting;
   let control;
   if (setting.input === "choice") {
-    control = el("select", { "data-param": name }, setting.choices.map(([value, text]) => el("option", { value, text })));
+    control = el("select", { "data-param": name }, choices.map(([value, text]) => el("option", { value, text })));
   } else {
     const attrs = { type: "text", inputmode: setting.input === "count" ? "numeric" : "decimal", "data-param": name, size: "7" };
     if (setting.placeholder) attrs.placeholder = setting.placeholder;
@@ -56,7 +59,7 @@ function logSlider(setting) {
 export function buildControls(root, chapter, page) {
   const settings = new Map(page.settings.map((s) => [s.name, s]));
   const params = root.querySelector(".params");
-  for (const name of chapter.fields) params.append(field(settings.get(name)));
+  for (const name of chapter.fields) params.append(field(settings.get(name), chapter.choices?.[name]));
   const transport = root.querySelector(".transport");
   for (const name of chapter.settings) {
     const setting = settings.get(name);

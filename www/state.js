@@ -122,6 +122,7 @@ export function restoreValues(widget, values, chapter, page, offered = () => nul
   const names = Object.keys(values);
   const order = [...names.filter((n) => presets.has(n)), ...names.filter((n) => !presets.has(n))];
   const ignored = [];
+  const refused = [];
   for (const name of order) {
     const value = values[name];
     if (!known.includes(name)) {
@@ -137,12 +138,23 @@ export function restoreValues(widget, values, chapter, page, offered = () => nul
     try {
       widget.set_param(name, value);
     } catch (err) {
-      const reason = String(err && err.message ? err.message : err);
-      // The widget's refusal is a whole sentence about the field (what was wrong, what is allowed).
-      ignored.push({ ...ignoredItem(name, value, reason), control: !presets.has(name), sentence: true });
+      refused.push({ name, slot: ignored.length });
+      ignored.push(null); // kept in the link's order, filled in below if it stays refused
     }
   }
-  return ignored;
+  // A value may need one given after it (more beads need the smaller step that follows them):
+  // each refused value is tried once more, after all the others.
+  for (const { name, slot } of refused) {
+    const value = values[name];
+    try {
+      widget.set_param(name, value);
+    } catch (err) {
+      const reason = String(err && err.message ? err.message : err);
+      // The widget's refusal is a whole sentence about the field (what was wrong, what is allowed).
+      ignored[slot] = { ...ignoredItem(name, value, reason), control: !presets.has(name), sentence: true };
+    }
+  }
+  return ignored.filter((item) => item !== null);
 }
 
 /** One line of text for an ignored item, safe to show with textContent (never as HTML). */

@@ -1,4 +1,4 @@
-//! The chapters of the thesis as the page and the experiment table know them: an id (the page's
+//! The chapters of the thesis (and this project's chapter 4, beyond it) as the page and the experiment table know them: an id (the page's
 //! `chapter` parameter), a title, and the model each is about.
 
 use std::str::FromStr;
@@ -17,17 +17,21 @@ pub enum Chapter {
     Delayed,
     /// `3`: both corrections, plain and rest-frame stiffness side by side.
     Combined,
+    /// `4`: beyond the thesis, the spring given a body: model R (the delayed force with a rest
+    /// length) beside model C (the chain) from one release.
+    SpringBody,
     /// `closing`: all four models from one release.
     Closing,
 }
 
 impl Chapter {
     /// Every chapter, in reading order.
-    pub const ALL: [Chapter; 5] = [
+    pub const ALL: [Chapter; 6] = [
         Chapter::Intro,
         Chapter::Relativistic,
         Chapter::Delayed,
         Chapter::Combined,
+        Chapter::SpringBody,
         Chapter::Closing,
     ];
 
@@ -38,6 +42,7 @@ impl Chapter {
             Chapter::Relativistic => "1",
             Chapter::Delayed => "2",
             Chapter::Combined => "3",
+            Chapter::SpringBody => "4",
             Chapter::Closing => "closing",
         }
     }
@@ -50,6 +55,7 @@ impl Chapter {
             Chapter::Relativistic => "1\u{a0}Relativistic momentum",
             Chapter::Delayed => "2\u{a0}Delayed force",
             Chapter::Combined => "3\u{a0}Both together",
+            Chapter::SpringBody => "4\u{a0}A spring with a body",
             Chapter::Closing => "Closing",
         }
     }
@@ -59,7 +65,8 @@ impl Chapter {
         match self {
             Chapter::Intro => Model::Classical,
             Chapter::Relativistic => Model::Relativistic,
-            Chapter::Delayed => Model::Delayed,
+            // Model R, the delayed force with a rest length; the chain runs beside it.
+            Chapter::Delayed | Chapter::SpringBody => Model::Delayed,
             Chapter::Combined | Chapter::Closing => Model::Combined,
         }
     }
@@ -92,10 +99,10 @@ mod tests {
         for chapter in Chapter::ALL {
             assert_eq!(chapter.as_str().parse::<Chapter>(), Ok(chapter));
         }
-        let err = "4".parse::<Chapter>().expect_err("no chapter 4");
+        let err = "5".parse::<Chapter>().expect_err("no chapter 5");
         assert_eq!(
             err.to_string(),
-            "chapter = 4: must be one of intro, 1, 2, 3, closing"
+            "chapter = 5: must be one of intro, 1, 2, 3, 4, closing"
         );
     }
 }

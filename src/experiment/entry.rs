@@ -218,9 +218,10 @@ impl Experiment {
         }
     }
 
-    /// The amplitudes, as `0.001, 0.01, 0.05`.
+    /// The amplitudes, as `0.001, 0.01, 0.05` (one release's repeated as it is, once:
+    /// several models from one release say it once).
     pub fn amplitudes(&self) -> String {
-        let a: Vec<String> = self
+        let mut a: Vec<String> = self
             .releases
             .iter()
             .map(|r| match r.kick {
@@ -228,6 +229,7 @@ impl Experiment {
                 v1 => format!("0 (kick v1 = {v1})"),
             })
             .collect();
+        a.dedup();
         a.join(", ")
     }
 

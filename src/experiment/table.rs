@@ -245,6 +245,9 @@ pub const EXPERIMENTS: &[Experiment] = &[
     spring_body::FIG_4_2,
     spring_body::FIG_4_3,
     spring_body::FIG_4_4,
+    spring_body::SHORT_SPRING,
+    spring_body::LONG_SPRING,
+    spring_body::KICK,
     Experiment {
         id: "all0.5",
         origin: Origin::PagePreset,

@@ -32,6 +32,10 @@ pub enum PlotKind {
     HalfPeriod,
     /// World lines of both masses and the light signals between them.
     Spacetime,
+    /// Where each run's energy sits against time: the masses, the spring, the total.
+    EnergySplit,
+    /// Model R's swing against its exponential law, the chain's beside it (log scale).
+    Growth,
 }
 
 impl PlotKind {
@@ -49,6 +53,8 @@ impl PlotKind {
             PlotKind::Delay => "delay",
             PlotKind::HalfPeriod => "half-period",
             PlotKind::Spacetime => "spacetime",
+            PlotKind::EnergySplit => "energy-split",
+            PlotKind::Growth => "growth",
         }
     }
 }
@@ -62,6 +68,9 @@ impl Chapter {
             Chapter::Relativistic => (1.0, 0.01),
             Chapter::Delayed => (0.05, 0.005),
             Chapter::Combined => (0.5, 0.002),
+            // Half the stability limit of the default chain (L = 0.5, 64 beads: about 0.0077)
+            // and a fifth of it at 256 beads, so N can be raised without touching dτ.
+            Chapter::SpringBody => (0.01, 0.001),
             Chapter::Closing => (0.5, 0.005),
         };
         Params {
@@ -69,8 +78,23 @@ impl Chapter {
             a,
             dt,
             x2: None,
+            length: self.default_length(),
             ..Params::default()
         }
+    }
+
+    /// The spring's rest length a first visit starts from: 0 (the thesis's zero-length
+    /// spring) except in chapter 4.
+    pub fn default_length(self) -> f64 {
+        match self {
+            Chapter::SpringBody => 0.5,
+            _ => 0.0,
+        }
+    }
+
+    /// The chain's beads a first visit starts from (chapter 4's chain; unused elsewhere).
+    pub fn default_beads(self) -> usize {
+        64
     }
 
     /// The parameter controls shown, as the names `Settings::set` takes.
@@ -79,7 +103,21 @@ impl Chapter {
             Chapter::Intro | Chapter::Relativistic => &["a", "v1", "dt", "steps", "method"],
             Chapter::Delayed => &["a", "x2", "v1", "v2", "dt", "steps", "method"],
             Chapter::Combined => &["a", "x2", "v1", "v2", "dt", "steps", "method", "stiffness"],
+            Chapter::SpringBody => &["a", "L", "N", "dt", "steps", "method"],
             Chapter::Closing => &["a", "dt", "steps"],
+        }
+    }
+
+    /// The values a menu offers in this chapter where they differ from the setting's own
+    /// list: chapter 4's method is model R's (the chain always runs velocity Verlet), and the
+    /// thesis's schemes know no rest length.
+    pub fn choices(self, name: &str) -> Option<&'static [(&'static str, &'static str)]> {
+        match (self, name) {
+            (Chapter::SpringBody, "method") => Some(&[
+                ("accurate", "accurate (model R: RK4)"),
+                ("adaptive", "adaptive (model R: Dormand–Prince)"),
+            ]),
+            _ => None,
         }
     }
 
@@ -119,6 +157,7 @@ impl Chapter {
             Chapter::Combined => &[
                 Position, Velocity, Energy, HalfPeriod, Delay, Spacetime, Phase,
             ],
+            Chapter::SpringBody => &[Position, EnergySplit, Growth],
             Chapter::Closing => &[Position, Velocity, Energy],
         }
     }

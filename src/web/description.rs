@@ -38,14 +38,26 @@ fn chapter(c: Chapter) -> String {
         .plots()
         .iter()
         .map(|&k| object(&[("name", text(k.name())), ("caption", text(caption(k)))]));
+    // A menu whose values differ in this chapter: {"method": [["accurate", "…"], …]}.
+    let choices: Vec<(&str, String)> = c
+        .fields()
+        .iter()
+        .filter_map(|&f| c.choices(f).map(|list| (f, pairs(list))))
+        .collect();
     object(&[
         ("id", text(c.as_str())),
         ("title", text(c.title())),
         ("file", text(&file_part(c))),
         ("settings", array(chapter_settings(c).into_iter().map(text))),
         ("fields", array(c.fields().iter().map(|f| text(f)))),
+        ("choices", object(&choices)),
         ("plots", array(plots)),
     ])
+}
+
+/// A menu's (value, text) pairs as a JSON array of pairs.
+fn pairs(choices: &[(&str, &str)]) -> String {
+    array(choices.iter().map(|(v, t)| array([text(v), text(t)])))
 }
 
 fn number(v: f64) -> Option<String> {
@@ -76,8 +88,7 @@ fn setting(s: &SettingSpec) -> String {
         }
         Input::Count => "count",
         Input::Choice(choices) => {
-            let pairs = choices.iter().map(|(v, t)| array([text(v), text(t)]));
-            fields.push(("choices", array(pairs)));
+            fields.push(("choices", pairs(choices)));
             "choice"
         }
         Input::LogSlider { min, max, step } => {

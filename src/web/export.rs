@@ -14,7 +14,7 @@ use crate::charts::{
     draw, mark_clipped, nice_bounds, reduce_to_columns, ChartError, Figure, Theme,
 };
 
-use crate::csv::{sample_columns, trace_csv};
+use crate::csv::{chain_trace_csv, sample_columns, trace_csv};
 
 use super::chapter::PlotKind;
 #[cfg(test)]
@@ -59,8 +59,12 @@ pub fn png_size(css: (f64, f64), scale: f64) -> Result<(u32, u32), String> {
     }
 }
 
-/// The CSV of one run: the columns `springs simulate` writes for its model.
+/// The CSV of one run: the columns `springs simulate` writes for its model (the chain's with
+/// its energy split).
 pub fn run_csv(run: &Run) -> String {
+    if run.params().model == crate::params::Model::Chain {
+        return chain_trace_csv(run.trace());
+    }
     trace_csv(run.trace(), sample_columns(run.params().is_two_mass()))
 }
 
@@ -305,7 +309,7 @@ mod tests {
         use crate::web::chapter::Chapter;
         use crate::web::runner::Runner;
         use crate::web::settings::Settings;
-        for chapter in [Chapter::Relativistic, Chapter::Delayed] {
+        for chapter in [Chapter::Relativistic, Chapter::Delayed, Chapter::SpringBody] {
             let settings = Settings::new(chapter);
             let runner = Runner::new(settings.runs(), 400).expect("the default runs start");
             for &kind in chapter.plots() {

@@ -27,6 +27,12 @@ pub fn caption(kind: PlotKind) -> &'static str {
         PlotKind::Spectrum => "Spectrum of x₁, with the undelayed frequency √2/2π.",
         PlotKind::Delay => "The delay τ − r: how old the news each test mass feels is.",
         PlotKind::HalfPeriod => "Half periods against time with the thesis's and the adiabatic prediction.",
+        PlotKind::EnergySplit => {
+            "Where the energy is: the masses' kinetic energy, the spring's (model R: (x₁ − x₂)²/2; the chain: its beads' kinetic plus its segments' elastic energy) and their total."
+        }
+        PlotKind::Growth => {
+            "Mass 1's swing at each turning point on a log scale, with model R's law e^(στ), σ the real part of the root of s² + 1 + e^(−sL) = 0."
+        }
         PlotKind::Spacetime => {
             "Spacetime: world lines of both masses over the whole run (or its last periods), and the light signals each mass feels at the cursor, sent by the other at its retarded time."
         }
@@ -45,6 +51,8 @@ pub fn is_history(kind: PlotKind) -> bool {
             | PlotKind::Spectrum
             | PlotKind::HalfPeriod
             | PlotKind::PeriodAmplitude
+            | PlotKind::EnergySplit
+            | PlotKind::Growth
     )
 }
 
@@ -258,6 +266,8 @@ pub fn build(kind: PlotKind, runs: &[Pick], view: &View, options: Options) -> Fi
         PlotKind::Delay => an::delay(runs, tau),
         PlotKind::HalfPeriod => an::half_period(runs, tau),
         PlotKind::Spacetime => super::figures_spacetime::spacetime(runs, tau, options.recent),
+        PlotKind::EnergySplit => super::figures_spring::energy_split(runs, tau),
+        PlotKind::Growth => super::figures_spring::growth(runs, tau),
     };
     if log {
         charts::to_log_y(&mut fig);

@@ -48,7 +48,11 @@ pub fn allowed(spec: &SettingSpec) -> String {
             format!("a speed strictly between {lo} and {hi} (a fraction of light speed)")
         }
         Input::Number { .. } => format!("a number from {lo} to {hi}"),
-        Input::Count => format!("a whole number from {lo} to {hi} (0 runs open-ended)"),
+        // Only the run length has a 0 that means something of its own.
+        Input::Count if spec.name == "steps" => {
+            format!("a whole number from {lo} to {hi} (0 runs open-ended)")
+        }
+        Input::Count => format!("a whole number from {lo} to {hi}"),
         Input::LogSlider { .. } => format!(
             "a number from {lo} to {hi} ({})",
             spec.unit.trim_matches(['(', ')'])
@@ -59,6 +63,41 @@ pub fn allowed(spec: &SettingSpec) -> String {
         }
         Input::Preset => "one of this chapter's presets".to_string(),
     }
+}
+
+/// The name the core's errors give the value a setting sets (the page's `L` and `N` are the
+/// core's `length` and `beads`; every other setting has the core's own name).
+fn core_name(setting: &str) -> &str {
+    match setting {
+        "L" => "length",
+        "N" => "beads",
+        other => other,
+    }
+}
+
+/// Whether the core's error `err` is about the value of the setting `spec` itself.
+fn about(spec: &SettingSpec, err: &SpringsError) -> bool {
+    matches!(err, SpringsError::InvalidParam { name, .. }
+        if *name == spec.name || *name == core_name(spec.name))
+}
+
+/// Whether `v` is inside the setting's limits (the open ones exclude their ends).
+fn within(spec: &SettingSpec, v: f64) -> bool {
+    if spec.open {
+        spec.min < v && v < spec.max
+    } else {
+        (spec.min..=spec.max).contains(&v)
+    }
+}
+
+/// The setting whose value the core calls `name`, if the page has one.
+fn setting_of(name: &str) -> Option<&'static SettingSpec> {
+    let setting_name = match name {
+        "length" => "L",
+        "beads" => "N",
+        other => other,
+    };
+    setting(setting_name)
 }
 
 /// The message for `text` refused as the value of the setting `name` with the error `err`.
@@ -81,16 +120,25 @@ pub fn field_message(name: &str, text: &str, err: &SpringsError) -> String {
         }
         (Input::Number { .. } | Input::LogSlider { .. }, _) => match parse_decimal(text) {
             Err(why) => format!("{must}; “{shown}” {why}."),
-            Ok(v) => match err {
-                SpringsError::InvalidParam { name: n, .. } if *n == spec.name => {
-                    format!("{must}, not {}.", page_number(v))
+            Ok(v) if about(spec, err) && within(spec, v) => {
+                // In range, refused by the model: the core's reason says why.
+                match chain_step(err) {
+                    Some(largest) => format!(
+                        "{who} must be at most {largest} for this chain, not {}: a larger \
+                         step is unstable (use fewer beads or a longer spring for larger \
+                         steps).",
+                        page_number(v)
+                    ),
+                    None => format!("{who}: {}.", other_words(err)),
                 }
-                other => format!("{who}: {}.", other_words(other)),
-            },
+            }
+            Ok(v) if about(spec, err) => format!("{must}, not {}.", page_number(v)),
+            Ok(_) => format!("{who}: {}.", other_words(err)),
         },
         (Input::Count, _) => match shown.parse::<u64>() {
-            Ok(n) => format!("{must}, not {}.", page_number(n as f64)),
             Err(_) => format!("{must}; “{shown}” is not a whole number."),
+            Ok(n) if about(spec, err) => format!("{must}, not {}.", page_number(n as f64)),
+            Ok(_) => format!("{who}: {}.", other_words(err)),
         },
         (Input::Choice(_), SpringsError::InvalidParam { name: n, .. }) if *n == spec.name => {
             format!("{must}; “{shown}” is not one of them.")
@@ -134,15 +182,37 @@ fn nothing_moves(spec: &SettingSpec, two_mass: bool, a: f64, x2: f64) -> String 
     }
 }
 
+/// The largest step the chain can take, when `err` refuses a step above its stability limit
+/// (the core's message names it: "… the largest allowed dt is 0.0019455 (…").
+fn chain_step(err: &SpringsError) -> Option<String> {
+    let SpringsError::InvalidParam {
+        name: "dt",
+        allowed,
+        ..
+    } = err
+    else {
+        return None;
+    };
+    let rest = allowed.split("the largest allowed dt is ").nth(1)?;
+    let number: f64 = rest.split([' ', ',', ')']).next()?.parse().ok()?;
+    Some(page_number(number))
+}
+
 /// An error about something other than the field itself, in words.
 fn other_words(err: &SpringsError) -> String {
+    if let Some(largest) = chain_step(err) {
+        return format!(
+            "with this value the chain cannot take the time step dτ; the largest it can take \
+             is {largest} (lower dτ first)"
+        );
+    }
     match err {
         SpringsError::InvalidParam {
             name,
             value,
             allowed,
         } => {
-            let other = setting(name).map_or(*name, subject);
+            let other = setting_of(name).map_or(*name, subject);
             format!("with this value {other} ({value}) {allowed}")
         }
         SpringsError::UnsupportedMethod {
@@ -230,6 +300,57 @@ mod tests {
                 "{m}"
             );
         }
+    }
+
+    /// Chapter 4's settings: the beads read as a plain whole number (no "open-ended"), a step
+    /// the chain cannot take is said about the field changed with the largest allowed step,
+    /// a rest length the chain refuses says why.
+    #[test]
+    fn chapter_four_messages_name_the_beads_range_and_the_chains_step_limit() {
+        let m = refused(Chapter::SpringBody, "N", "2000");
+        assert_eq!(
+            m,
+            "Beads N must be a whole number from 1 to 1024, not 2000."
+        );
+        let m = refused(Chapter::SpringBody, "N", "many");
+        assert_eq!(
+            m,
+            "Beads N must be a whole number from 1 to 1024; “many” is not a whole number."
+        );
+        // 1024 beads on L = 0.5: the limit 2/omega_max is about 0.5/1025 (the core's
+        // chain_modes), below the step 0.001.
+        let m = refused(Chapter::SpringBody, "N", "1024");
+        let largest = page_number(
+            crate::models::chain::Chain::checked(0.5, 1024)
+                .expect("chain")
+                .largest_step(),
+        );
+        assert_eq!(
+            m,
+            format!(
+                "Beads N: with this value the chain cannot take the time step dτ; the largest \
+                 it can take is {largest} (lower dτ first)."
+            )
+        );
+        assert!(largest.starts_with("0.00048"), "{largest}");
+        let m = refused(Chapter::SpringBody, "dt", "0.05");
+        assert!(
+            m.starts_with("Time step dτ must be at most 0.00")
+                && m.ends_with(
+                    "not 0.05: a larger \
+                 step is unstable (use fewer beads or a longer spring for larger steps)."
+                ),
+            "{m}"
+        );
+        let m = refused(Chapter::SpringBody, "L", "0");
+        assert_eq!(
+            m,
+            "Spring length L must be a number from 0.0000142 to 20, not 0."
+        );
+        let m = refused(Chapter::SpringBody, "L", "abc");
+        assert!(m.ends_with("“abc” is not a number."), "{m}");
+        let m = refused(Chapter::Delayed, "steps", "-1");
+        assert!(m.contains("(0 runs open-ended)"), "{m}");
     }
 
     #[test]

@@ -4,6 +4,7 @@
 //! playback cursor) name no browser API and are tested natively; the parts that touch the
 //! DOM and canvases exist only on wasm32.
 
+pub mod chain_shape;
 pub mod chapter;
 pub mod clock;
 pub mod description;
@@ -14,6 +15,7 @@ pub mod export;
 pub mod figures;
 mod figures_analysis;
 mod figures_spacetime;
+mod figures_spring;
 pub mod json;
 pub mod messages;
 pub mod plot_figure;

@@ -13,6 +13,7 @@ use crate::error::SpringsError;
 use crate::experiment::{Recording, Run, RunSpec};
 use crate::trace::{Column, Trace};
 
+use super::chain_shape::{self, ShapeLog};
 use super::clock::{tau_per_frame, Clock};
 
 /// Rows each trace keeps before halving itself (bounded memory however long the run).
@@ -52,6 +53,8 @@ pub struct View {
 /// The simulations of one widget and where the reader is in them.
 pub struct Runner {
     runs: Vec<Run>,
+    /// The chain's shapes over each run that is a chain (the scene draws its coils from them).
+    shapes: Vec<Option<ShapeLog>>,
     /// Run length in steps (0 = open-ended).
     length: u64,
     /// Cursor time; `None` = live, at the head of the recording.
@@ -70,8 +73,10 @@ impl Runner {
             .into_iter()
             .map(|spec| Run::new(spec, Recording::bounded(TRACE_ROWS)))
             .collect::<Result<Vec<_>, _>>()?;
+        let shapes = runs.iter().map(ShapeLog::of).collect();
         let mut runner = Runner {
             runs,
+            shapes,
             length,
             view: None,
             playing: false,
@@ -79,8 +84,8 @@ impl Runner {
             target: 0.0,
         };
         if length > 0 {
-            for run in &mut runner.runs {
-                run.advance(length);
+            for (run, shape) in runner.runs.iter_mut().zip(&mut runner.shapes) {
+                chain_shape::advance(run, shape.as_mut(), length);
             }
             // A figure is shown whole; playing it replays it from the start.
             runner.view = Some(runner.head_tau());
@@ -91,6 +96,11 @@ impl Runner {
     /// The runs, main run first.
     pub fn runs(&self) -> &[Run] {
         &self.runs
+    }
+
+    /// The chain's shapes of each run, in the runs' order (`None` for a run without beads).
+    pub fn shapes(&self) -> &[Option<ShapeLog>] {
+        &self.shapes
     }
 
     /// Whether playback is on.
@@ -182,6 +192,7 @@ impl Runner {
             self.runs = specs
                 .map(|spec| Run::new(spec, Recording::bounded(TRACE_ROWS)))
                 .collect::<Result<Vec<_>, _>>()?;
+            self.shapes = self.runs.iter().map(ShapeLog::of).collect();
             self.view = None;
         }
         self.set_playing(false);
@@ -212,8 +223,8 @@ impl Runner {
     fn advance_live_by(&mut self, owed: f64) {
         let target = self.target + owed;
         let cap = STEP_BUDGET_PER_FRAME / self.runs.len().max(1) as u64;
-        for run in &mut self.runs {
-            run.advance_until(target, cap);
+        for (run, shape) in self.runs.iter_mut().zip(&mut self.shapes) {
+            chain_shape::advance_until(run, shape.as_mut(), target, cap);
         }
         let dt = self.runs.first().map_or(0.0, |r| r.params().dt);
         self.target = if self.head_tau() < target - 1e-9 * dt {
@@ -249,8 +260,8 @@ impl Runner {
     /// One step forward: one physics step live, else one recorded row.
     pub fn step(&mut self) {
         if self.live() {
-            for run in &mut self.runs {
-                run.advance(1);
+            for (run, shape) in self.runs.iter_mut().zip(&mut self.shapes) {
+                chain_shape::advance(run, shape.as_mut(), 1);
             }
             self.target = self.head_tau();
             return;
@@ -331,8 +342,8 @@ impl Runner {
     /// Advances every run by `steps` at the head at once (benchmarks, tests); an open run's
     /// cursor goes live.
     pub fn advance_live(&mut self, steps: u64) {
-        for run in &mut self.runs {
-            run.advance(steps);
+        for (run, shape) in self.runs.iter_mut().zip(&mut self.shapes) {
+            chain_shape::advance(run, shape.as_mut(), steps);
         }
         if self.length == 0 {
             self.view = None;

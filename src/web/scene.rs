@@ -13,13 +13,16 @@ use crate::charts::Theme;
 use crate::experiment::Run;
 use crate::trace::{Column, Trace};
 
+use super::chain_shape::ShapeLog;
 use super::display_units::{significant, Dimension, UnitSystem};
 use super::energy_scale::{BarAxis, TotalTracker};
 use super::runner::column_at;
 use super::scene_bars::{draw_bars, Bars};
 use super::scene_json::{scene_json, DrawnLane, LaneEnergy};
 use super::scene_layout::{lane_spec, layout, LaneLayout};
-use super::scene_parts::{arrow, coil, gauge, ghost, line, mass, pulse, text, wall, Paint};
+use super::scene_parts::{
+    arrow, chain_coil, coil, gauge, ghost, line, mass, pulse, text, wall, Paint,
+};
 use super::surface::Surface;
 use super::track::{drawn_positions, scale_bar};
 
@@ -61,10 +64,12 @@ impl Scene {
         self.surface.fit()
     }
 
-    /// Draws every run's lane at time `tau`, resizing the canvas to the lanes first.
+    /// Draws every run's lane at time `tau`, resizing the canvas to the lanes first; a chain's
+    /// spring is drawn through its shape at `tau` (`shapes`, in the runs' order).
     pub fn draw(
         &mut self,
         runs: &[Run],
+        shapes: &[Option<ShapeLog>],
         tau: f64,
         theme: &Theme,
         units: &UnitSystem,
@@ -105,6 +110,7 @@ impl Scene {
                 ctx,
                 lane,
                 run,
+                shape: shapes.get(i).and_then(Option::as_ref),
                 tau,
                 paint: &paint,
                 units,
@@ -141,6 +147,8 @@ struct LanePainter<'a> {
     ctx: &'a CanvasRenderingContext2d,
     lane: &'a LaneLayout,
     run: &'a Run,
+    /// The chain's shapes, for a chain.
+    shape: Option<&'a ShapeLog>,
     tau: f64,
     paint: &'a Paint,
     units: &'a UnitSystem,
@@ -197,7 +205,10 @@ impl LanePainter<'_> {
             wall(ctx, t.left - 2.0, lane.rails[0], paint);
             ((t.left - 2.0, lane.rails[0]), (s.px[0], lane.rails[0]))
         };
-        coil(ctx, spring.0, spring.1, &paint.muted, 1.6 * paint.line);
+        match self.coil_points(&s) {
+            Some(points) => chain_coil(ctx, &points, &paint.muted, 1.6 * paint.line),
+            None => coil(ctx, spring.0, spring.1, &paint.muted, 1.6 * paint.line),
+        }
         if self.run.params().model.is_retarded() {
             self.signals(&s)?;
         }
@@ -229,6 +240,34 @@ impl LanePainter<'_> {
             scale,
             energy,
         })
+    }
+
+    /// For a chain, the points its coil is drawn through at the cursor: each sampled bead at
+    /// its place (its share of the way from +L/2 to −L/2, plus its displacement) and its share
+    /// of the way from mass 1's rail to mass 2's; the ends at the masses as drawn.
+    fn coil_points(&self, s: &Now) -> Option<Vec<(f64, f64)>> {
+        let log = self.shape?;
+        let shape = log.at(self.tau)?;
+        let (lane, length) = (self.lane, self.run.params().length);
+        let rails = (lane.rails[0], lane.rails[1]);
+        let mut points: Vec<(f64, f64)> = log
+            .fractions()
+            .zip(shape.x)
+            .map(|(f, &x)| {
+                let place = length * (0.5 - f);
+                (
+                    lane.track.to_px(place + x),
+                    rails.0 + f * (rails.1 - rails.0),
+                )
+            })
+            .collect();
+        if let Some(first) = points.first_mut() {
+            *first = (s.px[0], rails.0);
+        }
+        if let Some(last) = points.last_mut() {
+            *last = (s.px[1], rails.1);
+        }
+        Some(points)
     }
 
     /// The run's label and the time at the cursor.

@@ -129,6 +129,35 @@ pub fn coil(ctx: &CanvasRenderingContext2d, a: (f64, f64), b: (f64, f64), colour
     ctx.stroke();
 }
 
+/// A spring with a body (the chain) through `points`, mass 1's end first: its turns sit at
+/// the sampled beads, alternately either side of the line between the ends, so they bunch
+/// where the chain is compressed and spread where it is stretched.
+pub fn chain_coil(ctx: &CanvasRenderingContext2d, points: &[(f64, f64)], colour: &str, w: f64) {
+    let (Some(&a), Some(&b)) = (points.first(), points.last()) else {
+        return;
+    };
+    let (dx, dy) = (b.0 - a.0, b.1 - a.1);
+    let len = dx.hypot(dy);
+    if !(len.is_finite() && len > 1.0) {
+        return;
+    }
+    let (nx, ny) = (-dy / len, dx / len);
+    ctx.set_stroke_style_str(colour);
+    ctx.set_line_width(w);
+    ctx.begin_path();
+    ctx.move_to(a.0, a.1);
+    let inner = points.len().saturating_sub(1);
+    for (k, p) in points.iter().enumerate().skip(1) {
+        let side = match k {
+            _ if k == inner => 0.0,
+            _ if k % 2 == 0 => -6.0,
+            _ => 6.0,
+        };
+        ctx.line_to(p.0 + nx * side, p.1 + ny * side);
+    }
+    ctx.stroke();
+}
+
 /// The wall a one-mass spring is fixed to, its face at `x`, centred on the rail at `y`.
 pub fn wall(ctx: &CanvasRenderingContext2d, x: f64, y: f64, paint: &Paint) {
     ctx.set_fill_style_str(&paint.muted);

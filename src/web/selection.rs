@@ -77,7 +77,7 @@ impl PlotKind {
     pub fn offers_log(self) -> bool {
         matches!(
             self,
-            PlotKind::Energy | PlotKind::Envelope | PlotKind::Delay
+            PlotKind::Energy | PlotKind::Envelope | PlotKind::Delay | PlotKind::EnergySplit
         )
     }
 

@@ -2,7 +2,8 @@
 //! it), label, the kind of control and the limits. The page builds its controls from this list
 //! (through [`super::description`]); `Settings::set` takes exactly these names.
 
-use crate::params::{MAX_AMPLITUDE, MAX_DT, MAX_STEPS, MIN_DT};
+use crate::analysis::chain_modes::BEADS;
+use crate::params::{MAX_AMPLITUDE, MAX_DT, MAX_LENGTH, MAX_STEPS, MIN_DT};
 
 /// Longest run the page computes eagerly (a fixed-length run is computed in one go).
 pub const MAX_RUN_STEPS: u64 = 200_000;
@@ -10,6 +11,9 @@ pub const MAX_RUN_STEPS: u64 = 200_000;
 pub const MIN_SPEED: f64 = 0.01;
 /// Fastest playback speed.
 pub const MAX_SPEED: f64 = 1000.0;
+/// Shortest rest length chapter 4 takes: the shortest chain that can take the smallest step
+/// ([`crate::models::chain::Chain::shortest_length`] of [`MIN_DT`], which a test checks).
+pub const MIN_CHAIN_LENGTH: f64 = 1.42e-5;
 /// Longest value a link may carry for one setting; longer ones are garbage, not numbers.
 pub const MAX_VALUE_CHARS: usize = 64;
 
@@ -113,6 +117,17 @@ pub const SETTINGS: &[SettingSpec] = &[
         open: true,
         ..number("v2", "Mass 2 start speed v₂", -1.0, 1.0)
     },
+    SettingSpec {
+        input: Input::Number {
+            slider: Some((0.05, 2.0, 0.05)),
+            placeholder: "",
+        },
+        ..number("L", "Spring length L", MIN_CHAIN_LENGTH, MAX_LENGTH)
+    },
+    SettingSpec {
+        input: Input::Count,
+        ..number("N", "Beads N", *BEADS.start() as f64, *BEADS.end() as f64)
+    },
     number("dt", "Time step dτ", MIN_DT, MAX_DT),
     SettingSpec {
         input: Input::Count,
@@ -172,6 +187,10 @@ mod tests {
             assert!(SETTINGS[..i].iter().all(|o| o.name != s.name), "{}", s.name);
             assert!(s.min <= s.max, "{}", s.name);
         }
+        assert_eq!(
+            MIN_CHAIN_LENGTH,
+            crate::models::chain::Chain::shortest_length(MIN_DT)
+        );
         for chapter in Chapter::ALL {
             for field in chapter.fields() {
                 assert!(

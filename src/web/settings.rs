@@ -26,6 +26,9 @@ pub struct Settings {
     /// The preset loaded from the table of experiments, if any: its releases replace
     /// `params.a`.
     pub preset: Option<&'static Experiment>,
+    /// The beads of chapter 4's chain (its rest length is `params.length`, shared with model
+    /// R); the other chapters have no chain.
+    pub beads: usize,
 }
 
 fn invalid(name: &'static str, value: &str, allowed: &str) -> SpringsError {
@@ -53,6 +56,7 @@ impl Settings {
             speed: 2.0,
             steps: 0,
             preset: None,
+            beads: chapter.default_beads(),
         }
     }
 
@@ -64,6 +68,14 @@ impl Settings {
         match name {
             "a" => {
                 p.a = parse_number("a", text)?;
+                next.preset = None;
+            }
+            "L" => {
+                p.length = parse_number("L", text)?;
+                next.preset = None;
+            }
+            "N" => {
+                next.beads = parse_beads(text)?;
                 next.preset = None;
             }
             "x2" if text.trim().is_empty() => p.x2 = None,
@@ -105,6 +117,13 @@ impl Settings {
         self.params.x2 = None;
         self.params.v1 = 0.0;
         self.params.v2 = 0.0;
+        // Chapter 4's presets set the spring too: its rest length, the chain's beads, a kick.
+        let kicked = preset.params(first, page.method);
+        self.params.length = kicked.length;
+        (self.params.x2, self.params.v1) = (kicked.x2, kicked.v1);
+        if let Some(beads) = preset.releases.iter().find_map(|r| r.beads) {
+            self.beads = beads;
+        }
         self.steps = preset.steps(first);
         // Play a figure in about 20 s of wall time (never slower than the default).
         self.speed = (self.steps as f64 * preset.dt / 20.0).clamp(2.0, 50.0);
@@ -132,6 +151,8 @@ impl Settings {
             "stiffness" => p.stiffness.as_str().to_string(),
             "speed" => format_number(self.speed),
             "steps" => self.steps.to_string(),
+            "L" => format_number(p.length),
+            "N" => self.beads.to_string(),
             "preset" => self.preset.map(|p| p.id).unwrap_or_default().to_string(),
             _ => String::new(),
         }
@@ -181,6 +202,7 @@ impl Settings {
             ],
             Chapter::Delayed => vec![with(Model::Delayed, a, "delayed".into(), false)],
             Chapter::Combined => self.stiffness_pair(a),
+            Chapter::SpringBody => self.spring_pair(),
             Chapter::Closing => vec![
                 with(Model::Classical, a, "classical".into(), false),
                 with(Model::Relativistic, a, "relativistic".into(), false),
@@ -208,20 +230,48 @@ impl Settings {
             .collect()
     }
 
-    /// A preset's releases, one run each, with the other settings as they are now.
+    /// Chapter 4: model R and the chain from the same release on the same spring (the chain
+    /// always with its own integrator, velocity Verlet; the method chosen is model R's).
+    fn spring_pair(&self) -> Vec<RunSpec> {
+        let chain = Params {
+            model: Model::Chain,
+            beads: Some(self.beads),
+            method: Method::Accurate,
+            tol: None,
+            ..self.params.clone()
+        };
+        vec![
+            RunSpec::new(self.params.clone(), "model R (delayed force)"),
+            RunSpec::new(chain, format!("model C (the chain, N = {})", self.beads)),
+        ]
+    }
+
+    /// A preset's releases, one run each, with the other settings as they are now (a chain
+    /// runs with its own method, velocity Verlet).
     fn preset_runs(&self, preset: &Experiment) -> Vec<RunSpec> {
         preset
             .releases
             .iter()
-            .map(|r| RunSpec {
-                params: Params {
-                    model: r.model,
-                    stiffness: r.stiffness,
-                    a: r.a,
-                    ..self.params.clone()
-                },
-                label: Experiment::label(r),
-                comparison: false,
+            .map(|r| {
+                let chain = r.model == Model::Chain;
+                RunSpec {
+                    params: Params {
+                        model: r.model,
+                        stiffness: r.stiffness,
+                        a: r.a,
+                        length: r.length,
+                        beads: r.beads,
+                        method: if chain {
+                            Method::Accurate
+                        } else {
+                            self.params.method
+                        },
+                        tol: if chain { None } else { self.params.tol },
+                        ..self.params.clone()
+                    },
+                    label: Experiment::label(r),
+                    comparison: false,
+                }
             })
             .collect()
     }
@@ -234,6 +284,19 @@ fn parse_speed(text: &str) -> Result<f64, SpringsError> {
             "speed",
             text,
             &format!("must be a number in [{MIN_SPEED}, {MAX_SPEED}] (tau per second)"),
+        )),
+    }
+}
+
+/// The chain's beads: a whole number in the core's range.
+fn parse_beads(text: &str) -> Result<usize, SpringsError> {
+    let range = crate::analysis::chain_modes::BEADS;
+    match text.trim().parse::<usize>() {
+        Ok(n) if range.contains(&n) => Ok(n),
+        _ => Err(invalid(
+            "N",
+            text,
+            &format!("must be {}", crate::analysis::chain_modes::BEADS_ALLOWED),
         )),
     }
 }

@@ -63,7 +63,7 @@ fn find(root: &HtmlElement, selector: &str) -> Result<Element, JsValue> {
 
 #[wasm_bindgen]
 impl Widget {
-    /// Builds the widget of `chapter` ("intro", "1", "2", "3", "closing") inside `root`, which
+    /// Builds the widget of `chapter` ("intro", "1", "2", "3", "4", "closing") inside `root`, which
     /// holds a copy of the page's widget template (a `canvas.scene` and a `.plots` container).
     #[wasm_bindgen(constructor)]
     pub fn new(chapter: &str, root: HtmlElement) -> Result<Widget, JsValue> {
@@ -132,8 +132,13 @@ impl Widget {
             .min_by(|a, b| a.1.drawn_ms().total_cmp(&b.1.drawn_ms()))
             .map(|(i, _)| i);
         let view = self.runner.view();
-        self.scene
-            .draw(self.runner.runs(), view.tau, &self.theme, &self.units)?;
+        self.scene.draw(
+            self.runner.runs(),
+            self.runner.shapes(),
+            view.tau,
+            &self.theme,
+            &self.units,
+        )?;
         for (i, plot) in self.plots.iter_mut().enumerate() {
             if all || !plot.is_history() || stalest == Some(i) {
                 plot.draw(

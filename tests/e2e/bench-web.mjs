@@ -5,6 +5,7 @@
 //     with everything the plots offer on (a crosshair on every time plot, the log scale on every
 //     plot that has one, a zoomed position plot); then figure 2.2 (three runs) in its panels,
 //     21 panels in all, playing through its recording with the same on;
+//     then chapter 4's two models (the chain of 256 beads) playing live at 20 τ per second;
 //  2. figure 2.2 recomputed (three runs of 35 000 steps) when a control changes, plus the
 //     first frame that shows it;
 //  3. the core's steps per second in wasm on the native benchmark's workloads;
@@ -79,6 +80,38 @@ try {
     const result = await frameTimes(page, { chapter: '2', preset: 'fig2.2', recorded: 0 });
     console.log(`figure 2.2 in panels (${result.runs} runs, ${result.panels} panels, ${result.steps} steps each, playing through the recording; crosshairs, log scales and a zoom on)`);
     console.log(`  per-frame script time over ${FRAMES} frames: median ${result.p50.toFixed(2)} ms, p95 ${result.p95.toFixed(2)} ms, max ${result.max.toFixed(2)} ms (target p95 < 8 ms)`);
+    await context.close();
+  }
+
+  // 1b. Chapter 4 (issue 13, point 6): model R beside the chain of 256 beads, playing live at
+  //     20 τ per second from the chapter's release (L = 0.5, dt = 0.001: about 333 steps of
+  //     each run per frame), every plot at 800 px: the frame budget of the other chapters,
+  //     and whether the simulation kept up (the time reached against what the clock asked).
+  {
+    const { page, context } = await open('4');
+    const result = await page.evaluate(({ frames }) => {
+      const w = window.relativisticSprings.widget('4');
+      w.set_playing(false);
+      w.set_param('N', '256');
+      w.set_param('speed', '20');
+      w.set_playing(true);
+      let t = 0;
+      w.frame(t);
+      const times = [];
+      for (let i = 0; i < frames; i += 1) {
+        t += 1000 / 60;
+        const t0 = performance.now();
+        w.frame(t);
+        times.push(performance.now() - t0);
+      }
+      w.set_playing(false);
+      times.sort((a, b) => a - b);
+      const q = (p) => times[Math.min(times.length - 1, Math.floor(p * times.length))];
+      return { tau: w.tau(), asked: (frames / 60) * 20, L: w.param('L'), dt: w.param('dt'), runs: w.run_count(), p50: q(0.5), p95: q(0.95), max: times[times.length - 1] };
+    }, { frames: FRAMES });
+    console.log(`chapter 4 (${result.runs} runs: model R and the chain, N = 256, L = ${result.L}, dt = ${result.dt}, live at 20 τ/s, plots 800 px wide)`);
+    console.log(`  per-frame script time over ${FRAMES} frames: median ${result.p50.toFixed(2)} ms, p95 ${result.p95.toFixed(2)} ms, max ${result.max.toFixed(2)} ms (target p95 < 8 ms); reached τ = ${result.tau.toFixed(2)} of ${result.asked.toFixed(2)} asked`);
+    await page.screenshot({ path: 'target/e2e/bench-chapter-4.png', fullPage: true });
     await context.close();
   }
 

@@ -138,7 +138,8 @@ test('gallery: every chapter and preset, run to its end, desktop and phone, ligh
   }
   const note = dark ? '' : 'This build has no dark theme yet: only the light pictures are taken.';
   await writeFile(`${GALLERY}/index.html`, indexHtml(list, schemes, note));
-  assert.ok(list.length >= 10, `${list.length} states (5 chapters and their presets)`);
+  assert.ok(list.length >= 15, `${list.length} states (6 chapters and their presets)`);
+  assert.ok(list.some((s) => s.slug === 'chapter-4-kick1'), 'chapter 4\'s presets are pictured');
   assert.equal(taken, list.length * SCREENS.length * schemes.length);
   assert.deepEqual(problems, []);
 });

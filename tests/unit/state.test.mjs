@@ -137,3 +137,23 @@ test('a value the control could not show (not among the options of a menu) is re
   assert.deepEqual(widget.applied, ['a']);
   assert.equal(describeIgnored(ignored[0]), 'method = "rk4": the page offers accurate, thesis');
 });
+
+test('a value refused before the one it needs is tried again after it (beads before their step)', () => {
+  // A stand-in chapter 4 widget: N above 256 needs dt at most 0.0005.
+  const applied = [];
+  let dt = 0.001;
+  const widget = {
+    set_param(name, value) {
+      if (name === 'N' && Number(value) > 256 && dt > 0.0005) throw new Error('Beads N: with this value the chain cannot take the time step dτ.');
+      if (name === 'dt') dt = Number(value);
+      applied.push([name, value]);
+    },
+  };
+  const CH4 = { id: '4', settings: ['N', 'dt', 'L'] };
+  const ignored = restoreValues(widget, { N: '1024', dt: '0.0004' }, CH4, PAGE);
+  assert.deepEqual(ignored, [], 'both taken');
+  assert.deepEqual(applied, [['dt', '0.0004'], ['N', '1024']]);
+  dt = 0.001;
+  const still = restoreValues(widget, { N: '1024', dt: '0.002', L: '1' }, CH4, PAGE);
+  assert.deepEqual(still.map((i) => [i.name, i.sentence]), [['N', true]], 'refused twice: reported once, in the link\'s order');
+});

@@ -1,0 +1,277 @@
+//! The chain's shape over a run, for the scene: the trace records only the two masses, so the
+//! scene would have nothing to draw the spring's coils from at a past cursor. A run of the chain
+//! keeps, besides its trace, the displacements of a few evenly spaced points of the chain (the
+//! two masses and up to [`SHAPE_POINTS`] − 2 beads between them) at times [`ShapeLog::spacing`]
+//! apart, thinned like the trace (every other shape, twice the spacing) when [`MAX_SHAPES`] are
+//! kept, and its newest shape always. Plain numbers, no browser: tested natively.
+
+use crate::experiment::Run;
+
+/// Points of the chain kept per shape, the two masses included: enough for the coil's turns
+/// to bunch and spread visibly, few enough to copy on every chunk of steps.
+pub const SHAPE_POINTS: usize = 33;
+/// Shapes kept before the log thins itself (33 points each: about 1 MB of numbers).
+pub const MAX_SHAPES: usize = 4096;
+/// Time between kept shapes at the start: a frame at the default speed covers about 0.03.
+const FIRST_SPACING: f64 = 0.01;
+
+/// One shape: the displacements of the sampled points (mass 1 first, mass 2 last).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Shape<'a> {
+    /// The time of the shape.
+    pub tau: f64,
+    /// Displacement of each sampled point, in the order of [`ShapeLog::fractions`].
+    pub x: &'a [f64],
+}
+
+/// The chain's shapes over one run.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ShapeLog {
+    /// Which of the chain's points are sampled (0 = mass 1, N + 1 = mass 2).
+    indices: Vec<usize>,
+    /// N + 1: a point's index over it is its fraction of the way from mass 1 to mass 2.
+    segments: usize,
+    /// Times of the kept shapes, increasing.
+    taus: Vec<f64>,
+    /// The kept shapes' displacements, one row of `indices.len()` per time.
+    rows: Vec<f64>,
+    /// Time between kept shapes.
+    spacing: f64,
+    /// Steps per chunk of advancing (about `spacing`).
+    chunk: u64,
+    /// The newest shape, kept whatever the spacing.
+    latest_tau: f64,
+    latest: Vec<f64>,
+}
+
+impl ShapeLog {
+    /// The log of `run`, if it is a chain, with its release as the first shape.
+    pub fn of(run: &Run) -> Option<ShapeLog> {
+        let x = run.simulation().chain_positions()?;
+        let points = x.len();
+        let wanted = SHAPE_POINTS.min(points);
+        let last = points - 1;
+        let indices: Vec<usize> = (0..wanted)
+            .map(|k| (k * last + (wanted - 1) / 2) / (wanted - 1).max(1))
+            .collect();
+        let dt = run.params().dt;
+        let mut log = ShapeLog {
+            segments: last,
+            taus: Vec::new(),
+            rows: Vec::new(),
+            spacing: FIRST_SPACING.max(dt),
+            chunk: 1,
+            latest_tau: f64::NEG_INFINITY,
+            latest: Vec::new(),
+            indices,
+        };
+        log.chunk = log.chunk_for(dt);
+        log.observe(run);
+        Some(log)
+    }
+
+    fn chunk_for(&self, dt: f64) -> u64 {
+        ((self.spacing / dt).round() as u64).max(1)
+    }
+
+    /// Time between kept shapes now.
+    pub fn spacing(&self) -> f64 {
+        self.spacing
+    }
+
+    /// Shapes kept.
+    pub fn len(&self) -> usize {
+        self.taus.len()
+    }
+
+    /// True when nothing is kept (never, after [`ShapeLog::of`]).
+    pub fn is_empty(&self) -> bool {
+        self.taus.is_empty()
+    }
+
+    /// Each sampled point's fraction of the way from mass 1 (0) to mass 2 (1) along the chain.
+    pub fn fractions(&self) -> impl Iterator<Item = f64> + '_ {
+        let n = self.segments.max(1) as f64;
+        self.indices.iter().map(move |&j| j as f64 / n)
+    }
+
+    /// Takes the run's shape now: always as the newest, and kept when `spacing` has passed
+    /// since the last kept one (thinning first when the log is full).
+    pub fn observe(&mut self, run: &Run) {
+        let Some(x) = run.simulation().chain_positions() else {
+            return;
+        };
+        let tau = run.tau();
+        self.latest.clear();
+        self.latest.extend(self.indices.iter().map(|&j| x[j]));
+        self.latest_tau = tau;
+        // A billionth of a step of slack: n chunks of dt reach n dt give or take rounding.
+        let due = self
+            .taus
+            .last()
+            .is_none_or(|&t| tau >= t + self.spacing - 1e-9 * run.params().dt);
+        if !due {
+            return;
+        }
+        if self.taus.len() >= MAX_SHAPES {
+            self.thin(run.params().dt);
+        }
+        self.taus.push(tau);
+        self.rows.extend_from_slice(&self.latest);
+    }
+
+    /// Keeps every other shape (the release among them) and doubles the spacing.
+    fn thin(&mut self, dt: f64) {
+        let width = self.indices.len();
+        let kept: Vec<usize> = (0..self.taus.len()).step_by(2).collect();
+        self.taus = kept.iter().map(|&i| self.taus[i]).collect();
+        self.rows = kept
+            .iter()
+            .flat_map(|&i| self.rows[i * width..(i + 1) * width].iter().copied())
+            .collect();
+        self.spacing *= 2.0;
+        self.chunk = self.chunk_for(dt);
+    }
+
+    /// The shape to draw at `tau`: the newest if `tau` is at or past it, else the last kept
+    /// at or before `tau` (the release before any).
+    pub fn at(&self, tau: f64) -> Option<Shape<'_>> {
+        if tau >= self.latest_tau && !self.latest.is_empty() {
+            return Some(Shape {
+                tau: self.latest_tau,
+                x: &self.latest,
+            });
+        }
+        let i = self.taus.partition_point(|&t| t <= tau).saturating_sub(1);
+        let width = self.indices.len();
+        let x = self.rows.get(i * width..(i + 1) * width)?;
+        Some(Shape {
+            tau: *self.taus.get(i)?,
+            x,
+        })
+    }
+
+    /// Advances `run` by up to `steps` steps in chunks, taking its shape after each. Returns
+    /// the steps taken.
+    pub fn advance(&mut self, run: &mut Run, steps: u64) -> u64 {
+        let mut taken = 0;
+        while taken < steps {
+            let want = self.chunk.min(steps - taken);
+            let got = run.advance(want);
+            taken += got;
+            self.observe(run);
+            if got < want {
+                break;
+            }
+        }
+        taken
+    }
+
+    /// Advances `run` until its time reaches `tau`, at most `max_steps` steps, in chunks,
+    /// taking its shape after each (see [`Run::advance_until`]). Returns the steps taken.
+    pub fn advance_until(&mut self, run: &mut Run, tau: f64, max_steps: u64) -> u64 {
+        let mut taken = 0;
+        while taken < max_steps {
+            let got = run.advance_until(tau, self.chunk.min(max_steps - taken));
+            taken += got;
+            if got == 0 {
+                break;
+            }
+            self.observe(run);
+        }
+        taken
+    }
+}
+
+/// Advances `run` by `steps`, through its shape log if it has one.
+pub fn advance(run: &mut Run, shape: Option<&mut ShapeLog>, steps: u64) -> u64 {
+    match shape {
+        Some(log) => log.advance(run, steps),
+        None => run.advance(steps),
+    }
+}
+
+/// Advances `run` to `tau` (at most `max_steps`), through its shape log if it has one.
+pub fn advance_until(run: &mut Run, shape: Option<&mut ShapeLog>, tau: f64, max: u64) -> u64 {
+    match shape {
+        Some(log) => log.advance_until(run, tau, max),
+        None => run.advance_until(tau, max),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::experiment::{Recording, RunSpec};
+    use crate::params::{Model, Params};
+
+    fn chain_run(beads: usize, v1: f64) -> Run {
+        let params = Params {
+            model: Model::Chain,
+            a: if v1 == 0.0 { 0.01 } else { 0.0 },
+            x2: (v1 != 0.0).then_some(0.0),
+            v1,
+            length: 1.0,
+            beads: Some(beads),
+            dt: 0.002,
+            ..Params::default()
+        };
+        Run::new(RunSpec::new(params, "c"), Recording::bounded(1 << 12)).expect("valid")
+    }
+
+    #[test]
+    fn the_sampled_points_run_evenly_from_mass_one_to_mass_two() {
+        let run = chain_run(256, 0.0);
+        let log = ShapeLog::of(&run).expect("a chain");
+        let f: Vec<f64> = log.fractions().collect();
+        assert_eq!(f.len(), SHAPE_POINTS);
+        assert_eq!((f[0], f[SHAPE_POINTS - 1]), (0.0, 1.0));
+        assert!(f
+            .windows(2)
+            .all(|w| (w[1] - w[0] - 1.0 / 32.0).abs() < 1.0 / 257.0));
+        // Released uniformly stretched from 0.01 to -0.01: each point at its share of it.
+        let shape = log.at(0.0).expect("the release");
+        for (x, f) in shape.x.iter().zip(&f) {
+            assert!((x - (0.01 - 0.02 * f)).abs() < 1e-15, "{x} at {f}");
+        }
+        // Fewer beads than points: every point of the chain.
+        let few = ShapeLog::of(&chain_run(5, 0.0)).expect("a chain");
+        assert_eq!(few.fractions().count(), 7);
+        assert!(ShapeLog::of(
+            &Run::new(RunSpec::new(Params::default(), "one mass"), Recording::OFF).expect("valid")
+        )
+        .is_none());
+    }
+
+    /// The shape kept at a past time is the chain's own there: against a second run of the
+    /// same chain stopped at that time. After a kick the front has not reached the middle
+    /// at tau = 0.4 (it moves at light speed, 1), and mass 1 has moved.
+    #[test]
+    fn a_kept_shape_is_the_chains_state_at_its_time_and_thinning_keeps_the_release() {
+        let mut run = chain_run(256, 0.01);
+        let mut log = ShapeLog::of(&run).expect("a chain");
+        assert_eq!(log.advance(&mut run, 1000), 1000);
+        let mut again = chain_run(256, 0.01);
+        again.advance(200); // tau = 0.4
+        let x = again.simulation().chain_positions().expect("chain");
+        let shape = log.at(0.4 + 1e-9).expect("kept");
+        assert!((shape.tau - 0.4).abs() < 1e-9, "{}", shape.tau);
+        let middle = SHAPE_POINTS / 2;
+        assert_eq!(shape.x[middle], x[log.indices[middle]]);
+        assert_eq!(shape.x[0], x[0]);
+        assert!(
+            shape.x[0] > 1e-3 && shape.x[middle].abs() < 1e-9,
+            "{:?}",
+            shape.x
+        );
+        // At the head: the newest state.
+        let head = log.at(run.tau()).expect("newest");
+        assert_eq!(head.x[0], run.simulation().chain_positions().expect("c")[0]);
+        // Long enough to thin: bounded, the spacing doubled, the release still first.
+        let before = log.spacing();
+        let mut live = log.clone();
+        live.advance_until(&mut run, 2.0 + MAX_SHAPES as f64 * before, u64::MAX);
+        assert!(live.len() <= MAX_SHAPES && live.spacing() >= 2.0 * before);
+        assert_eq!(live.at(0.0).expect("release").tau, 0.0);
+    }
+}
