@@ -37,34 +37,31 @@ fn split_columns(run: &Run, end: usize) -> [(Vec<f64>, Vec<f64>); 3] {
     ]
 }
 
-/// Energy split against time: for one run the masses, the spring and the total in three
-/// colours; for several, each run in its colour (total thick, masses thin, spring dashed).
+/// Energy split against time, each run in its colour: the total thick, the masses thin, the
+/// spring dashed. The first run's curves are named by what they are (the legend's keys to the
+/// line styles); the others' by their run, so that overlaid they go with its legend entry.
 pub fn energy_split(runs: &[Pick], tau: f64) -> Figure {
     let names = ["masses", "spring", "total"];
     let columns: Vec<_> = runs
         .iter()
         .map(|p| split_columns(p.run, p.run.row_at(tau) + 1))
         .collect();
-    let alone = runs.len() == 1;
     let mut labels = Vec::new();
     let mut styles = Vec::new();
     let mut owners = Vec::new();
-    for p in runs {
+    for (i, p) in runs.iter().enumerate() {
+        let base = run_style(p.colour, p.run);
         for (k, name) in names.iter().enumerate() {
-            let (label, style) = if alone {
-                let width = if k == 2 { 2.0 } else { 1.4 };
-                (
-                    name.to_string(),
-                    SeriesStyle::solid(p.colour + k).with_width(width),
-                )
-            } else {
-                let base = run_style(p.colour, p.run);
-                let style = match k {
-                    0 => base.with_width(1.0),
-                    1 => SeriesStyle::dashed(p.colour).with_width(1.2),
-                    _ => base.with_width(2.2),
-                };
-                (format!("{}: {name}", p.run.spec().label), style)
+            let style = match k {
+                0 => base.with_width(1.0),
+                1 => SeriesStyle::dashed(p.colour).with_width(1.3),
+                _ => base.with_width(2.4),
+            };
+            let label = match (i, k) {
+                (0, 0) => "masses (thin)".to_string(),
+                (0, 1) => "spring (dashed)".to_string(),
+                (0, _) => "total (thick)".to_string(),
+                _ => format!("{}: {name}", p.run.spec().label),
             };
             labels.push(label);
             styles.push(style);

@@ -28,12 +28,12 @@ test('chapter 4: both models play side by side, bars, plots, a refused N and the
   assert.equal(await param('L'), '1');
   assert.equal(await param('N'), '64');
   assert.equal(await page.inputValue(`${W} [data-param="N"]`), '64', 'the field shows the N in use');
-  // Two runs, model R and the chain; play until the head is past tau = 1.
+  // Two runs, model R and the chain; play (the page starts playing unless motion is reduced)
+  // until the head is past tau = 1.
   assert.equal(await page.evaluate(() => window.relativisticSprings.widget('4').run_count()), 2);
-  await page.click(`${W} [data-action="play"]`);
+  if ((await page.textContent(`${W} [data-action="play"]`)) !== 'Pause') await page.click(`${W} [data-action="play"]`);
   await page.waitForFunction(() => window.relativisticSprings.widget('4').tau() > 1, null, { timeout: 15000 });
-  await page.click(`${W} [data-action="play"]`); // pause
-  await page.waitForFunction(() => !window.relativisticSprings.widget('4').playing());
+  await page.evaluate(() => window.relativisticSprings.widget('4').set_playing(false));
   await page.evaluate(() => new Promise((ok) => requestAnimationFrame(() => requestAnimationFrame(ok))));
   // The scene: one lane per model, each with its energy bars (both masses, the spring).
   const scene = JSON.parse(await page.getAttribute(`${W} canvas.scene`, 'data-scene'));
