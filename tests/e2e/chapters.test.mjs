@@ -11,6 +11,7 @@ const CHAPTERS = [
   { id: '1', preset: 'fig1.1', expect: { a: '0.3', dt: '0.01', steps: '3000' } },
   { id: '2', preset: 'fig2.2', expect: { a: '0.001', dt: '0.005', steps: '35000', method: 'accurate' }, note: /swap/ },
   { id: '3', preset: 'fig3.2', expect: { a: '0.5', dt: '0.001', steps: '30000', method: 'accurate' } },
+  { id: '4', preset: 'spring1', expect: { a: '0.01', L: '1', N: '256', dt: '0.002', steps: '10000' }, note: /This app's preset/ },
   { id: 'closing', preset: 'all0.5', expect: { a: '0.5', dt: '0.001', steps: '30000' } },
 ];
 
