@@ -23,6 +23,8 @@ pub struct EventWatch {
     prev: Watch,
     /// Two masses whose news travels: watch the retarded times.
     retarded: bool,
+    /// Two moving masses (one-mass models keep mass 2, the wall, at rest).
+    two_masses: bool,
     /// The spring's rest length L (the separation is L + x1 - x2).
     length: f64,
     /// The thesis's grid-rounded retarded time (its own tolerance for lookbacks).
@@ -61,6 +63,7 @@ impl EventWatch {
             max_speed: first.v1.abs().max(first.v2.abs()),
             prev: first,
             retarded: params.model.is_retarded(),
+            two_masses: params.is_two_mass(),
             length: params.length,
             thesis_rounding: stepping.thesis_rounding,
             past_light: [false; 2],
@@ -92,39 +95,52 @@ impl EventWatch {
     /// Looks at the state after a step (and, for the chain, its fastest bead if that one is at
     /// light speed or faster), with the crossings the engine located inside the step.
     pub fn observe(&mut self, now: Watch, fast_bead: Option<(usize, f64)>, located: &[Crossing]) {
-        self.max_speed = self.max_speed.max(now.v1.abs()).max(now.v2.abs());
-        let (t0, t1) = (self.prev.tau, now.tau);
-        for (i, (v0, v1)) in [(self.prev.v1, now.v1), (self.prev.v2, now.v2)]
-            .into_iter()
-            .enumerate()
-        {
-            let (s0, s1) = (v0.abs(), v1.abs());
-            let mass = i as u8 + 1;
-            if s0 < 1.0 && s1 >= 1.0 {
-                let when = located
-                    .iter()
-                    .find_map(|c| match *c {
-                        Crossing::LightSpeed { tau, mass: m } if m == mass => Some(tau),
-                        _ => None,
-                    })
-                    .unwrap_or(t0 + (t1 - t0) * (1.0 - s0) / (s1 - s0));
-                self.light_speed(i, when, s1);
-            }
-            self.watch_turning(i, (v0, v1), (t0, t1));
+        let times = (self.prev.tau, now.tau);
+        self.observe_mass(0, (self.prev.v1, now.v1), times, located);
+        // One-mass models hold mass 2 (the wall) at rest: nothing to watch there.
+        if self.two_masses {
+            self.observe_mass(1, (self.prev.v2, now.v2), times, located);
         }
-        self.near_light_speed(located);
+        if !located.is_empty() {
+            self.near_light_speed(located);
+        }
         if self.retarded {
             self.watch_lookbacks(now);
         }
         if let (Some((bead, speed)), false) = (fast_bead, self.bead_was_fast) {
             self.record(Event {
-                tau: t1,
+                tau: times.1,
                 mass: None,
                 kind: EventKind::BeadLightSpeed { bead, speed },
             });
         }
         self.bead_was_fast = fast_bead.is_some();
         self.prev = now;
+    }
+
+    /// Mass i's speed across the step: light speed passed (at the engine's located time if it
+    /// has one), its turning points.
+    fn observe_mass(
+        &mut self,
+        i: usize,
+        (v0, v1): (f64, f64),
+        (t0, t1): (f64, f64),
+        located: &[Crossing],
+    ) {
+        let (s0, s1) = (v0.abs(), v1.abs());
+        self.max_speed = self.max_speed.max(s1);
+        if s0 < 1.0 && s1 >= 1.0 {
+            let mass = i as u8 + 1;
+            let when = located
+                .iter()
+                .find_map(|c| match *c {
+                    Crossing::LightSpeed { tau, mass: m } if m == mass => Some(tau),
+                    _ => None,
+                })
+                .unwrap_or(t0 + (t1 - t0) * (1.0 - s0) / (s1 - s0));
+            self.light_speed(i, when, s1);
+        }
+        self.watch_turning(i, (v0, v1), (t0, t1));
     }
 
     /// Once per mass: the engine located 1 - |v| falling below 1e-15.
@@ -194,8 +210,12 @@ impl EventWatch {
         }
         let Some(zero) = self.last_zero else { return };
         for (i, (r, v_source)) in [(now.r1, now.v2), (now.r2, now.v1)].into_iter().enumerate() {
+            // The tolerance is never negative: most steps are decided before computing it.
+            if r >= zero || self.behind[i] == Some(zero) {
+                continue;
+            }
             let allowed = self.lookback_tolerance(v_source, h, now.tau);
-            if r < zero - allowed && self.behind[i] != Some(zero) {
+            if r < zero - allowed {
                 self.behind[i] = Some(zero);
                 let cause = if self.past_light.iter().any(|&p| p) {
                     LookbackCause::PastLightSpeed

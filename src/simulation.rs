@@ -7,7 +7,7 @@ use crate::event_watch::EventWatch;
 use crate::event_watch::Stepping;
 use crate::events::Event;
 use crate::models::chain::EnergySplit;
-use crate::params::{Method, Params, MAX_STEPS};
+use crate::params::{Method, Model, Params, MAX_STEPS};
 use crate::sample::Sample;
 use crate::steppers::work::Work;
 use crate::steppers::{Engine, Watch};
@@ -21,6 +21,16 @@ pub struct Simulation {
     watch: EventWatch,
     peak_history_points: usize,
     swings: SwingLog,
+    asks: Asks,
+}
+
+/// Which of the engine's optional answers a run reads after each step (the others are the
+/// trait's defaults for this engine: no beads, no located crossings, no history).
+#[derive(Debug, Clone, Copy)]
+struct Asks {
+    beads: bool,
+    crossings: bool,
+    history: bool,
 }
 
 /// The displacement the swing log follows, and its rate: mass 1's for one mass, half the
@@ -55,6 +65,11 @@ impl Simulation {
             peak_history_points: engine.history_points(),
             swings,
             engine,
+            asks: Asks {
+                beads: params.model == Model::Chain,
+                crossings: method == Method::Adaptive && params.is_two_mass(),
+                history: params.is_two_mass(),
+            },
         })
     }
 
@@ -81,8 +96,15 @@ impl Simulation {
         self.steps += 1;
         let e = &self.engine;
         let now = e.watch();
-        self.watch.observe(now, e.fast_bead(), e.crossings());
-        self.peak_history_points = self.peak_history_points.max(e.history_points());
+        // Each dynamic call costs a few nanoseconds of a one-mass step that takes about 15:
+        // ask only the engines that can answer something other than the default.
+        let asks = self.asks;
+        let fast_bead = if asks.beads { e.fast_bead() } else { None };
+        let located = if asks.crossings { e.crossings() } else { &[] };
+        self.watch.observe(now, fast_bead, located);
+        if asks.history {
+            self.peak_history_points = self.peak_history_points.max(e.history_points());
+        }
         let (d, rate) = swing(&self.params, &now);
         self.swings.observe(now.tau, d, rate);
         Ok(())
@@ -181,6 +203,43 @@ mod tests {
     use super::*;
     use crate::events::EventKind;
     use crate::params::{Model, Stiffness};
+
+    /// The answers a run does not ask for (see `Asks`) are the trait's defaults at every step,
+    /// for every model and method, at releases that reach light speed, lookback jumps and (for
+    /// the chain) fast beads: skipping them loses nothing.
+    #[test]
+    fn unasked_engine_answers_are_the_defaults() {
+        for &model in Model::ALL {
+            for &method in Method::ALL {
+                let (a, beads, length) = match model {
+                    Model::Chain => (0.9, Some(4), 0.5),
+                    _ => (0.9, None, 0.0),
+                };
+                let p = Params {
+                    model,
+                    method,
+                    a,
+                    dt: 0.01,
+                    beads,
+                    length,
+                    ..Params::default()
+                };
+                let Ok(mut sim) = Simulation::new(&p) else {
+                    continue;
+                };
+                for _ in 0..2000 {
+                    if sim.step().is_err() {
+                        break;
+                    }
+                    let (e, asks) = (&sim.engine, sim.asks);
+                    let label = format!("{model:?} {method:?} at tau = {}", e.tau());
+                    assert!(asks.beads || e.fast_bead().is_none(), "{label}: fast bead");
+                    assert!(asks.crossings || e.crossings().is_empty(), "{label}: crossings");
+                    assert!(asks.history || e.history_points() == 0, "{label}: history");
+                }
+            }
+        }
+    }
 
     fn run(params: Params, steps: u64) -> Simulation {
         let mut sim = Simulation::new(&params).expect("valid params");

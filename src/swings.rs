@@ -75,9 +75,18 @@ impl SwingLog {
     }
 
     /// Looks at the state after a step (or the release): displacement `d`, its rate `rate`.
+    #[inline(always)]
     pub fn observe(&mut self, tau: f64, d: f64, rate: f64) {
         if !(tau.is_finite() && d.is_finite() && rate.is_finite()) {
             return;
+        }
+        // Most steps neither cross zero nor turn: both products positive means same, nonzero
+        // signs (an underflowing product falls through to the full test below).
+        if let Some((t0, d0, r0)) = self.prev {
+            if d0 * d > 0.0 && r0 * rate > 0.0 && tau > t0 {
+                self.prev = Some((tau, d, rate));
+                return;
+            }
         }
         let Some((t0, d0, r0)) = self.prev.replace((tau, d, rate)) else {
             // A release from rest is a turning point.
