@@ -5,10 +5,10 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 
 crate=relativistic_springs
-cargo build --lib --release --target wasm32-unknown-unknown
+cargo build --lib --profile wasm --target wasm32-unknown-unknown
 rm -rf target/wasm-bindgen dist
 wasm-bindgen --target web --no-typescript --out-dir target/wasm-bindgen \
-  "target/wasm32-unknown-unknown/release/$crate.wasm"
+  "target/wasm32-unknown-unknown/wasm/$crate.wasm"
 
 mkdir -p dist/pkg
 cp target/wasm-bindgen/$crate.js dist/pkg/

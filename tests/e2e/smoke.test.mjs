@@ -32,3 +32,14 @@ test('the site works hosted under a sub-path', async () => {
     await sub.close();
   }
 });
+
+// The size budget of issue 8: what a school laptop downloads on a slow line. Measured as
+// `gzip -9` measures it (zlib at level 9), on the optimised wasm the site serves.
+test('the served wasm stays under 256 000 bytes gzipped', async () => {
+  const { readFileSync, readdirSync } = await import('node:fs');
+  const { gzipSync } = await import('node:zlib');
+  const files = readdirSync('dist/pkg').filter((f) => f.endsWith('.wasm'));
+  assert.equal(files.length, 1, `one wasm in dist/pkg (found ${files.join(', ')})`);
+  const bytes = gzipSync(readFileSync(`dist/pkg/${files[0]}`), { level: 9 }).length;
+  assert.ok(bytes < 256_000, `the wasm is ${bytes} bytes gzipped; the budget is 256 000`);
+});
