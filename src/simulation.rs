@@ -234,7 +234,10 @@ mod tests {
                     let (e, asks) = (&sim.engine, sim.asks);
                     let label = format!("{model:?} {method:?} at tau = {}", e.tau());
                     assert!(asks.beads || e.fast_bead().is_none(), "{label}: fast bead");
-                    assert!(asks.crossings || e.crossings().is_empty(), "{label}: crossings");
+                    assert!(
+                        asks.crossings || e.crossings().is_empty(),
+                        "{label}: crossings"
+                    );
                     assert!(asks.history || e.history_points() == 0, "{label}: history");
                 }
             }

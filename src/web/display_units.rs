@@ -133,6 +133,41 @@ impl UnitSystem {
     }
 }
 
+/// A value read off an axis titled `title`, as a crosshair shows it: the axis's symbol (the
+/// title's last word), the value and the unit an SI title carries (see
+/// [`UnitSystem::axis_title`]): "τ = 1.25" for "time τ", "t = 1.25 s" for "time t (s)". A
+/// title with other brackets is kept whole.
+pub fn reading(title: &str, value: &str) -> String {
+    let (name, unit) = match split_unit(title) {
+        Some((name, unit)) => (name, format!(" {unit}")),
+        None => (title, String::new()),
+    };
+    let symbol = if name.contains('(') {
+        name
+    } else {
+        name.rsplit(' ').next().unwrap_or(name)
+    };
+    format!("{symbol} = {value}{unit}")
+}
+
+/// `value` followed by the unit of the axis titled `title`, if it has one ("0.5 m").
+pub fn with_unit(title: &str, value: &str) -> String {
+    match split_unit(title) {
+        Some((_, unit)) => format!("{value} {unit}"),
+        None => value.to_string(),
+    }
+}
+
+/// "name (unit)" split in two; `None` for a title without one of the SI units the axes use
+/// ("power (peak = 1)" keeps its brackets).
+fn split_unit(title: &str) -> Option<(&str, &str)> {
+    const UNITS: [&str; 6] = ["s", "m", "m/s", "kg m/s", "J", "Hz"];
+    title
+        .strip_suffix(')')
+        .and_then(|t| t.rsplit_once(" ("))
+        .filter(|(_, unit)| UNITS.contains(unit))
+}
+
 /// What the mass and the spring constant must be.
 const POSITIVE: &str = "must be a finite number > 0";
 
@@ -155,6 +190,54 @@ pub fn significant(v: f64, digits: usize) -> String {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn a_reading_names_the_axis_and_puts_its_unit_after_the_number() {
+        let si = UnitSystem::Si(Units::default());
+        let time = si.axis_title("τ", Dimension::Time);
+        assert_eq!(reading(&time, "1.25"), "t = 1.25 s");
+        assert_eq!(
+            reading(&si.axis_title("time τ", Dimension::Time), "2"),
+            "t = 2 s"
+        );
+        assert_eq!(reading("time τ", "2"), "τ = 2");
+        assert_eq!(reading("τ", "1.25"), "τ = 1.25");
+        let natural = UnitSystem::Natural.axis_title("τ", Dimension::Time);
+        assert_eq!(reading(&natural, "3"), "τ = 3");
+        // A title whose brackets are part of its name, not a unit.
+        assert_eq!(reading("x1 (m)", "0.5"), "x1 = 0.5 m");
+        assert_eq!(reading("f()", "2"), "f() = 2");
+        assert_eq!(with_unit("x1 (m)", "0.5"), "0.5 m");
+        assert_eq!(with_unit("(E − E₀) / E₀", "0.5"), "0.5");
+        assert_eq!(with_unit("power (peak = 1)", "0.5"), "0.5");
+        assert_eq!(reading("power (peak = 1)", "2"), "power (peak = 1) = 2");
+        // Every unit an SI axis can carry is recognised.
+        for d in [
+            Dimension::Time,
+            Dimension::Length,
+            Dimension::Velocity,
+            Dimension::Momentum,
+        ] {
+            let title = si.axis_title("q", d);
+            assert_eq!(
+                with_unit(&title, "1"),
+                format!("1 {}", si.unit(d)),
+                "{title}"
+            );
+        }
+        for d in [
+            Dimension::Energy,
+            Dimension::Frequency,
+            Dimension::LightTime,
+        ] {
+            let title = si.axis_title("q", d);
+            assert_eq!(
+                with_unit(&title, "1"),
+                format!("1 {}", si.unit(d)),
+                "{title}"
+            );
+        }
+    }
     use crate::analysis::units::SPEED_OF_LIGHT;
 
     fn si(mass: f64, k: f64) -> UnitSystem {

@@ -14,6 +14,7 @@ use crate::charts::{
     CLIPPED_NOTE,
 };
 
+use super::display_units::{reading, with_unit};
 use super::plot_figure::{fit_bounds, readout_number, PanelFigure};
 use super::surface::Surface;
 
@@ -278,7 +279,7 @@ impl PanelView {
         ctx.move_to(px, m.rect.1);
         ctx.line_to(px, m.rect.1 + m.rect.3);
         ctx.stroke();
-        let mut parts = vec![format!("τ = {}", readout_number(t))];
+        let mut parts = vec![reading(&fig.x_label, &readout_number(t))];
         for v in crosshair_values(fig, t) {
             if v.y >= m.y.0 && v.y <= m.y.1 {
                 let (_, py) = m.to_px(t, v.y);
@@ -289,7 +290,10 @@ impl PanelView {
             }
             let value = if fig.y_log { 10f64.powf(v.y) } else { v.y };
             let label = v.label.trim_end_matches(CLIPPED_NOTE).trim_end();
-            parts.push(format!("{label}: {}", readout_number(value)));
+            parts.push(format!(
+                "{label}: {}",
+                with_unit(&fig.y_label, &readout_number(value))
+            ));
         }
         self.readout.set_text_content(Some(&parts.join("  ·  ")));
         // Over the plot's top corner away from the crosshair.

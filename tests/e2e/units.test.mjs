@@ -104,6 +104,23 @@ test('a link asks for SI units; a bad mass in it is ignored with the usual note'
   assert.match(now.exact, /^14\.7614 s \(/);
   assert.equal(await opened.page.inputValue('[data-units="mass"]'), '4');
   assert.match(now.url, /units=si&mass=4&k=1/, 'the URL keeps them');
+  // The crosshair reads in the same units as the axes: t in s (and any run's velocity in m/s).
+  const layers = '[data-widget="1"] figure[data-plot-kind="velocity"] .layers';
+  const box = await opened.page.$eval(layers, (e) => {
+    e.scrollIntoView({ block: 'center' });
+    const r = e.getBoundingClientRect();
+    // The plot rectangle inside the canvas (device px), a fifth of the way along.
+    const [l, t, w, h] = e.querySelector('canvas.axes').dataset.plot.split(',').map((v) => Number(v) / devicePixelRatio);
+    return { x: r.left + l + 0.2 * w, y: r.top + t + 0.5 * h };
+  });
+  await opened.page.mouse.move(box.x, box.y);
+  const crosshair = `${layers.replace(' .layers', '')} .crosshair`;
+  await opened.page.waitForSelector(`${crosshair}:not([hidden])`);
+  const reading = await opened.page.textContent(crosshair);
+  assert.match(reading, /^t = [0-9.]+ s/, `the time in seconds: ${reading}`);
+  // Each labelled curve's value carries the axis's unit.
+  for (const part of reading.split('  ·  ').slice(1)) assert.match(part, / m\/s$/, `in m/s: ${part}`);
+  assert.doesNotMatch(reading, /τ/, `no nondimensional time: ${reading}`);
   assert.deepEqual(opened.problems, []);
   await opened.context.close();
 
