@@ -183,6 +183,53 @@ impl ShapeLog {
     }
 }
 
+/// How much the scene magnifies the beads' departure from a uniform stretch, so that the
+/// coils' bunching shows: a compression wave strains the chain by about v/c (1 % after a kick
+/// of 0.01), a tenth of a pixel on a track that shows the whole spring. The largest departure
+/// of `x` (displacements at `fractions` of the way from mass 1 to mass 2, masses first and
+/// last) is drawn as about a third of the spacing of the sampled points on a chain of rest
+/// length `length`; the factor is rounded down to 1, 2 or 5 times a power of ten (so it
+/// changes in steps), at least 1 (never shrunk) and at most 10⁴.
+pub fn bunching_gain(fractions: &[f64], x: &[f64], length: f64) -> f64 {
+    let (Some(&x1), Some(&x2)) = (x.first(), x.last()) else {
+        return 1.0;
+    };
+    let largest = fractions
+        .iter()
+        .zip(x)
+        .map(|(f, y)| (y - (x1 + f * (x2 - x1))).abs())
+        .fold(0.0_f64, f64::max);
+    let spacing = length / (x.len().max(2) - 1) as f64;
+    let wanted = spacing / 3.0 / largest;
+    if !(wanted.is_finite() && wanted > 1.0) {
+        return 1.0;
+    }
+    let wanted = wanted.min(1e4);
+    let power = 10f64.powi(wanted.log10().floor() as i32);
+    [5.0, 2.0, 1.0]
+        .into_iter()
+        .map(|m| m * power)
+        .find(|&g| g <= wanted)
+        .unwrap_or(power)
+        .max(1.0)
+}
+
+/// Where the scene draws the sampled points of `x`: the uniform stretch between the masses
+/// plus `gain` times each point's departure from it (the masses themselves as they are).
+pub fn magnified(fractions: &[f64], x: &[f64], gain: f64) -> Vec<f64> {
+    let (Some(&x1), Some(&x2)) = (x.first(), x.last()) else {
+        return Vec::new();
+    };
+    fractions
+        .iter()
+        .zip(x)
+        .map(|(f, y)| {
+            let uniform = x1 + f * (x2 - x1);
+            uniform + gain * (y - uniform)
+        })
+        .collect()
+}
+
 /// Advances `run` by `steps`, through its shape log if it has one.
 pub fn advance(run: &mut Run, shape: Option<&mut ShapeLog>, steps: u64) -> u64 {
     match shape {
@@ -217,6 +264,31 @@ mod tests {
             ..Params::default()
         };
         Run::new(RunSpec::new(params, "c"), Recording::bounded(1 << 12)).expect("valid")
+    }
+
+    /// A departure of 1e-4 at the middle of a chain of length 1 sampled at 33 points (spacing
+    /// 1/32): wanted 1/96 / 1e-4 = 104, rounded down to 100; the magnified middle is then 100
+    /// times as far from the uniform stretch, the masses where they are; a uniform stretch
+    /// is not magnified, nor is a wild one shrunk.
+    #[test]
+    fn the_bunching_gain_makes_a_small_wave_visible_in_round_steps() {
+        let f: Vec<f64> = (0..33).map(|k| f64::from(k) / 32.0).collect();
+        let uniform: Vec<f64> = f.iter().map(|f| 0.01 - 0.02 * f).collect();
+        assert_eq!(bunching_gain(&f, &uniform, 1.0), 1.0);
+        let mut bent = uniform.clone();
+        bent[16] += 1e-4;
+        let gain = bunching_gain(&f, &bent, 1.0);
+        assert_eq!(gain, 100.0);
+        let drawn = magnified(&f, &bent, gain);
+        assert!(
+            (drawn[16] - uniform[16] - 1e-2).abs() < 1e-12,
+            "{}",
+            drawn[16]
+        );
+        assert_eq!((drawn[0], drawn[32]), (bent[0], bent[32]));
+        bent[16] += 0.5;
+        assert_eq!(bunching_gain(&f, &bent, 1.0), 1.0, "never shrunk");
+        assert_eq!(bunching_gain(&f, &uniform[..0], 1.0), 1.0);
     }
 
     #[test]

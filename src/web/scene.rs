@@ -13,7 +13,7 @@ use crate::charts::Theme;
 use crate::experiment::Run;
 use crate::trace::{Column, Trace};
 
-use super::chain_shape::ShapeLog;
+use super::chain_shape::{bunching_gain, magnified, ShapeLog};
 use super::display_units::{significant, Dimension, UnitSystem};
 use super::energy_scale::{BarAxis, TotalTracker};
 use super::runner::column_at;
@@ -170,7 +170,8 @@ impl LanePainter<'_> {
                 1.0,
             );
         }
-        self.heading()?;
+        let chain = self.coil_points(&s);
+        self.heading(chain.as_ref().map_or(1.0, |c| c.1))?;
         let rails = if two {
             &lane.rails[..]
         } else {
@@ -205,8 +206,8 @@ impl LanePainter<'_> {
             wall(ctx, t.left - 2.0, lane.rails[0], paint);
             ((t.left - 2.0, lane.rails[0]), (s.px[0], lane.rails[0]))
         };
-        match self.coil_points(&s) {
-            Some(points) => chain_coil(ctx, &points, &paint.muted, 1.6 * paint.line),
+        match chain {
+            Some((points, _)) => chain_coil(ctx, &points, &paint.muted, 1.6 * paint.line),
             None => coil(ctx, spring.0, spring.1, &paint.muted, 1.6 * paint.line),
         }
         if self.run.params().model.is_retarded() {
@@ -242,18 +243,23 @@ impl LanePainter<'_> {
         })
     }
 
-    /// For a chain, the points its coil is drawn through at the cursor: each sampled bead at
-    /// its place (its share of the way from +L/2 to −L/2, plus its displacement) and its share
-    /// of the way from mass 1's rail to mass 2's; the ends at the masses as drawn.
-    fn coil_points(&self, s: &Now) -> Option<Vec<(f64, f64)>> {
+    /// For a chain, the points its coil is drawn through at the cursor, and how much their
+    /// bunching is magnified (`chain_shape::bunching_gain`): each sampled bead at its place
+    /// (its share of the way from +L/2 to −L/2, plus its displacement, the departure from a
+    /// uniform stretch magnified) and its share of the way from mass 1's rail to mass 2's;
+    /// the ends at the masses as drawn.
+    fn coil_points(&self, s: &Now) -> Option<(Vec<(f64, f64)>, f64)> {
         let log = self.shape?;
         let shape = log.at(self.tau)?;
         let (lane, length) = (self.lane, self.run.params().length);
         let rails = (lane.rails[0], lane.rails[1]);
-        let mut points: Vec<(f64, f64)> = log
-            .fractions()
-            .zip(shape.x)
-            .map(|(f, &x)| {
+        let fractions: Vec<f64> = log.fractions().collect();
+        let gain = bunching_gain(&fractions, shape.x, length);
+        let drawn = magnified(&fractions, shape.x, gain);
+        let mut points: Vec<(f64, f64)> = fractions
+            .iter()
+            .zip(&drawn)
+            .map(|(&f, &x)| {
                 let place = length * (0.5 - f);
                 (
                     lane.track.to_px(place + x),
@@ -267,17 +273,21 @@ impl LanePainter<'_> {
         if let Some(last) = points.last_mut() {
             *last = (s.px[1], rails.1);
         }
-        Some(points)
+        Some((points, gain))
     }
 
-    /// The run's label and the time at the cursor.
-    fn heading(&self) -> Result<(), JsValue> {
+    /// The run's label and the time at the cursor (and, for a chain whose bunching is drawn
+    /// magnified, by how much).
+    fn heading(&self, gain: f64) -> Result<(), JsValue> {
         let time = if self.units.is_si() {
             format!("t = {}", self.units.show(self.tau, Dimension::Time, 4))
         } else {
             format!("τ = {:.2}", self.tau)
         };
-        let label = format!("{}   {time}", self.run.spec().label);
+        let mut label = format!("{}   {time}", self.run.spec().label);
+        if gain > 1.0 {
+            label.push_str(&format!("   coils' bunching drawn ×{gain}"));
+        }
         text(
             self.ctx,
             &label,

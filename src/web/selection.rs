@@ -5,7 +5,7 @@
 use crate::error::SpringsError;
 use crate::experiment::{Experiment, Run};
 
-use super::chapter::PlotKind;
+use super::chapter::{Chapter, PlotKind};
 
 /// The thesis figures drawn as panels of one run each (D. P. Clark, *Relativistic Springs*:
 /// figures 2.2 and 2.3 have panels (a) to (c), and the page shows the runs of 3.1 to 3.5 the
@@ -57,6 +57,18 @@ impl Layout {
     }
 }
 
+impl Layout {
+    /// The layout a chapter's widget starts with: chapter 4's two models side by side (model
+    /// R's swing soon dwarfs the chain's), else [`Layout::default_for`] its preset.
+    pub fn for_widget(chapter: Chapter, preset: Option<&Experiment>, runs: usize) -> Layout {
+        if chapter == Chapter::SpringBody && runs > 1 {
+            Layout::Panels
+        } else {
+            Layout::default_for(preset, runs)
+        }
+    }
+}
+
 /// What the plots of a kind can do.
 impl PlotKind {
     /// Whether time runs along its x axis (zoom, pan, crosshair and a click to move the
@@ -84,7 +96,9 @@ impl PlotKind {
     /// Whether several runs may be split into panels (the period-against-amplitude plot
     /// shows each run as one point on the exact law: always together).
     pub fn splits_into_panels(self) -> bool {
-        self != PlotKind::PeriodAmplitude
+        // The growth plot's log scale holds model R's runaway and the chain's steady swing
+        // at once, which is the comparison it is for.
+        !matches!(self, PlotKind::PeriodAmplitude | PlotKind::Growth)
     }
 }
 
@@ -222,6 +236,14 @@ mod tests {
             Layout::Overlay
         );
         assert_eq!(Layout::default_for(None, 2), Layout::Overlay);
+        assert_eq!(
+            Layout::for_widget(Chapter::SpringBody, None, 2),
+            Layout::Panels
+        );
+        assert_eq!(
+            Layout::for_widget(Chapter::Delayed, None, 1),
+            Layout::Overlay
+        );
         assert_eq!(Layout::parse(" panels ").expect("ok"), Layout::Panels);
         let e = Layout::parse("grid").expect_err("unknown");
         assert!(e.to_string().contains("overlay or panels"), "{e}");

@@ -80,7 +80,7 @@ impl Widget {
             .map(|(i, &kind)| PlotView::create(&container, kind, i))
             .collect::<Result<Vec<_>, _>>()?;
         let count = runner.runs().len();
-        let selection = Selection::new(count, Layout::default_for(settings.preset, count));
+        let selection = Selection::new(count, Layout::for_widget(chapter, settings.preset, count));
         show_layout(&layout_bar, &selection)?;
         let snapshot = Snapshot::take(&settings, &runner, &Theme::light(), &UnitSystem::Natural);
         let mut widget = Widget {
@@ -430,7 +430,8 @@ impl Widget {
         let same_runs = settings.preset.map(|p| p.id) == self.settings.preset.map(|p| p.id)
             && count == self.selection.runs();
         if !same_runs {
-            self.selection = Selection::new(count, Layout::default_for(settings.preset, count));
+            let layout = Layout::for_widget(settings.chapter, settings.preset, count);
+            self.selection = Selection::new(count, layout);
             let _ = show_layout(&self.layout_bar, &self.selection);
         }
         self.runner = runner;
