@@ -222,7 +222,9 @@ impl LanePainter<'_> {
             masses.push((s.px[k], y));
             if let Some(tip) = t.arrow_tip(s.px[k], s.v[k]) {
                 let ay = lane.arrow_y(k + 1);
-                arrow(ctx, s.px[k], tip, ay, !(s.v[k].abs() < 1.0), paint);
+                // Past light speed, or not a number: the arrow says so.
+                let fast = s.v[k].abs().partial_cmp(&1.0) != Some(std::cmp::Ordering::Less);
+                arrow(ctx, s.px[k], tip, ay, fast, paint);
                 arrows.push((s.px[k], tip, ay));
             }
         }

@@ -262,7 +262,8 @@ pub fn gauge(
     colour: &str,
     paint: &Paint,
 ) -> Result<(), JsValue> {
-    let fast = !(speed < 1.0);
+    // Negated, so that a speed that is not a number is drawn as past light speed.
+    let fast = speed.partial_cmp(&1.0) != Some(std::cmp::Ordering::Less);
     let frac = if speed.is_finite() {
         (speed / 1.5).clamp(0.0, 1.0)
     } else {
