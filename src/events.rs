@@ -6,6 +6,8 @@
 //! [`summary_sentences`]. A new kind of event is one arm of [`EventKind`] and its sentence in
 //! [`Event::sentence`].
 
+use crate::order::sort_by_time;
+
 /// Something a reader should be told about a run, when it happened.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Event {
@@ -239,7 +241,7 @@ pub fn summary(events: &[Event], until: f64) -> Vec<(Event, usize)> {
             None => out.push((*e, 1, e.tau)),
         }
     }
-    out.sort_by(|a, b| a.0.tau.total_cmp(&b.0.tau));
+    sort_by_time(&mut out, |e| e.0.tau);
     out.into_iter().map(|(e, count, _)| (e, count)).collect()
 }
 

@@ -23,6 +23,7 @@ pub mod figures;
 pub mod history;
 pub mod models;
 pub mod number;
+pub mod order;
 pub mod params;
 pub mod resample;
 pub mod retarded;

@@ -3,6 +3,8 @@
 //! exactly that of the full series, and a line through the kept points enters and leaves each
 //! column where the full line does.
 
+use crate::order::insertion_sort_by;
+
 /// Reduces `points` for a plot whose x axis spans `x_range` over `pixel_width` device pixels.
 ///
 /// Consecutive points falling in the same pixel column are replaced by at most four of them
@@ -225,7 +227,7 @@ impl Run {
 
     fn emit(&self, out: &mut Vec<(f64, f64)>) {
         let mut kept = [self.first, self.min, self.max, self.last];
-        kept.sort_unstable_by_key(|k| k.0);
+        insertion_sort_by(&mut kept, |a, b| a.0 < b.0);
         let mut prev = None;
         for (i, p) in kept {
             if prev != Some(i) {

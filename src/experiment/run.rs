@@ -8,6 +8,7 @@
 
 use crate::error::SpringsError;
 use crate::events::{Event, RunEvent};
+use crate::order::sort_by_time;
 use crate::params::Params;
 use crate::sample::Sample;
 use crate::simulation::Simulation;
@@ -225,7 +226,7 @@ pub fn run_events(runs: &[Run]) -> Vec<RunEvent> {
         .enumerate()
         .flat_map(|(run, r)| r.events().iter().map(move |&event| RunEvent { run, event }))
         .collect();
-    out.sort_by(|a, b| a.event.tau.total_cmp(&b.event.tau));
+    sort_by_time(&mut out, |e| e.event.tau);
     out
 }
 

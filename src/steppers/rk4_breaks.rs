@@ -9,6 +9,7 @@
 //! either loses orders, so the engine finds them on a trial step and redoes it in pieces.
 
 use crate::history::{hermite, hermite_zero};
+use crate::order::insertion_sort_by;
 
 /// Where the right-hand side is not smooth.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -115,7 +116,7 @@ impl Breaks {
             }
         }
         let found = &mut out[..n];
-        found.sort_by(|a, b| a.0.total_cmp(&b.0));
+        insertion_sort_by(found, |a, b| a.0.total_cmp(&b.0).is_lt());
         for (t, _) in found.iter_mut() {
             *t = t0 + *t * h;
         }

@@ -8,6 +8,7 @@
 use crate::charts::{Figure, Marker, Series, SeriesStyle};
 use crate::events::{counted_sentence, summary, Event};
 use crate::experiment::Run;
+use crate::order::sort_by_time;
 
 use super::selection::Pick;
 
@@ -47,7 +48,8 @@ pub fn listed(runs: &[Run], tau: f64) -> Vec<Listed> {
                 .map(move |(event, count)| Listed { run, event, count })
         })
         .collect();
-    out.sort_by(|a, b| a.event.tau.total_cmp(&b.event.tau).then(a.run.cmp(&b.run)));
+    // Built run by run: ties in time keep the runs' order.
+    sort_by_time(&mut out, |l| l.event.tau);
     out
 }
 
