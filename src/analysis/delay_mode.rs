@@ -7,7 +7,7 @@
 //! oscillation) from L = 0 has a positive real part sigma (about L/2 for small L): the growth
 //! rate of the amplitude, A ~ a exp(sigma tau).
 
-use rustfft::num_complex::Complex64;
+use num_complex::Complex64;
 
 /// The root s = sigma + i omega of s^2 + 1 + exp(-s L) = 0 that continues i sqrt 2 from
 /// L = 0, found by complex Newton iteration with continuation in L (steps of at most 0.05, so

@@ -23,6 +23,7 @@ pub mod crossings;
 pub mod delay_mode;
 pub mod energy_parts;
 pub mod exact;
+pub mod fft;
 pub mod growth;
 pub mod period_law;
 pub mod prediction;

@@ -1,15 +1,9 @@
 //! Power spectrum of a uniformly sampled position, and its peak frequency.
 //!
 //! The mean is removed, a Hann window applied and the record zero-padded to a power of two
-//! before the FFT (rustfft), so the peak of a steady oscillation is a smooth bump a few bins
+//! before the FFT ([`super::fft`]), so the peak of a steady oscillation is a smooth bump a few bins
 //! wide whose top is refined by a parabola through the logarithm of the three highest bins
 //! (Gaussian interpolation).
-//!
-//! The transform is rustfft's radix-4 algorithm, named directly rather than through
-//! `FftPlanner`: the planner can be asked for any length, so it carries every algorithm and
-//! butterfly rustfft has into the page's wasm (about 61 KB gzipped, measured with `make dist`),
-//! while the padded length here is always a power of two, which is what the planner would
-//! hand to radix-4 anyway.
 //!
 //! Accuracy of [`Spectrum::peak`] on a pure sinusoid, measured over many frequencies,
 //! phases and sampling rates: the interpolation bias is at most 8e-4 of a bin (with the
@@ -17,9 +11,8 @@
 //! adds to it on short records. Worst relative errors: 1.2e-3 with 3 cycles in the record,
 //! 1.6e-4 with 5, 2.3e-5 with 10, 8.5e-6 with 20, 1.6e-6 with 100, 4.4e-7 with 400.
 
-use rustfft::algorithm::Radix4;
-use rustfft::num_complex::Complex;
-use rustfft::{Fft, FftDirection};
+use super::fft;
+use num_complex::Complex64 as Complex;
 use std::f64::consts::PI;
 
 /// Fewest samples [`spectrum`] accepts; shorter records give an empty spectrum.
@@ -66,7 +59,9 @@ pub fn spectrum(x: &[f64], dt: f64) -> Spectrum {
     for ((slot, &xj), &w) in buffer.iter_mut().zip(x).zip(&window) {
         *slot = Complex::new((xj - mean) * w, 0.0);
     }
-    Radix4::new(n_fft, FftDirection::Forward).process(&mut buffer);
+    // n_fft is a power of two: the only length the transform could refuse is not asked.
+    let transformed = fft::forward(&mut buffer);
+    debug_assert!(transformed);
     let half = n_fft / 2;
     let scale = 1.0 / (window_sum * window_sum);
     let power = buffer[..=half]
