@@ -5,7 +5,7 @@
 use crate::charts::Figure;
 
 use super::chapter::PlotKind;
-use super::display_units::{Dimension, UnitSystem};
+use super::display_units::{significant, Dimension, UnitSystem};
 
 /// What the x and y axes of plot `kind` measure, as `fig` was built (the energy plot shows
 /// E − E₀ for one run but a ratio when runs are compared; the phase portrait shows v or p).
@@ -57,6 +57,57 @@ pub fn in_units(fig: &mut Figure, kind: PlotKind, units: &UnitSystem) {
     fig.y_range = fig.y_range.map(|(lo, hi)| (y(lo), y(hi)));
     fig.x_label = units.axis_title(&fig.x_label, dx);
     fig.y_label = units.axis_title(&fig.y_label, dy);
+    if kind == PlotKind::Energy {
+        let f = units.factor(Dimension::Energy);
+        let unit = units.unit(Dimension::Energy);
+        for quantity in ["E₀ = ", "max |E − E₀| = "] {
+            fig.title = quantity_in_units(&fig.title, quantity, f, unit);
+        }
+    }
+}
+
+/// `title` with the number after `quantity` (up to a comma or the end) times `factor`, followed
+/// by `unit`: the release energy the energy plot's title quotes ("E₀ = 0.005000") in joules.
+/// A title without that quantity, or whose number does not parse, is returned unchanged.
+fn quantity_in_units(title: &str, quantity: &str, factor: f64, unit: &str) -> String {
+    let Some(start) = title.find(quantity).map(|i| i + quantity.len()) else {
+        return title.to_string();
+    };
+    let end = title[start..].find(',').map_or(title.len(), |i| start + i);
+    match read_number(&title[start..end]) {
+        Some(v) => {
+            let shown = if v == 0.0 {
+                "0".to_string()
+            } else {
+                significant(v * factor, 4)
+            };
+            format!("{}{shown} {unit}{}", &title[..start], &title[end..])
+        }
+        None => title.to_string(),
+    }
+}
+
+/// A number as the charts print one: plain ("0.005000") or scientific with a superscript
+/// power ("1.2×10⁻⁵", see `charts::decimal::scientific`).
+fn read_number(text: &str) -> Option<f64> {
+    let text = text.trim();
+    let Some((mantissa, power)) = text.split_once("×10") else {
+        return crate::number::parse_decimal(text).ok();
+    };
+    let digits: String = power
+        .chars()
+        .map(|c| match c {
+            '⁻' => Some('-'),
+            '⁰' => Some('0'),
+            '¹' => Some('1'),
+            '²' => Some('2'),
+            '³' => Some('3'),
+            c @ '⁴'..='⁹' => char::from_digit(c as u32 - '⁴' as u32 + 4, 10),
+            _ => None,
+        })
+        .collect::<Option<String>>()?;
+    let m = crate::number::parse_decimal(mantissa).ok()?;
+    Some(m * 10f64.powi(digits.parse().ok()?))
 }
 
 #[cfg(test)]
@@ -68,6 +119,32 @@ mod tests {
     use crate::web::runner::Runner;
     use crate::web::selection::all;
     use crate::web::settings::Settings;
+
+    #[test]
+    fn the_energy_titles_quote_the_release_energy_in_joules() {
+        let f = 2.0;
+        assert_eq!(
+            quantity_in_units(
+                "Energy: E₀ = 0.005000, max |E − E₀|/E₀ = 1.2×10⁻⁸",
+                "E₀ = ",
+                f,
+                "J"
+            ),
+            "Energy: E₀ = 0.01000 J, max |E − E₀|/E₀ = 1.2×10⁻⁸"
+        );
+        let zero = quantity_in_units("Energy: E₀ = 0, max |E − E₀| = 0.25", "E₀ = ", f, "J");
+        assert_eq!(zero, "Energy: E₀ = 0 J, max |E − E₀| = 0.25");
+        assert_eq!(
+            quantity_in_units(&zero, "max |E − E₀| = ", f, "J"),
+            "Energy: E₀ = 0 J, max |E − E₀| = 0.5000 J"
+        );
+        let tiny = quantity_in_units("max |E − E₀| = 1.5×10⁻⁵", "max |E − E₀| = ", f, "J");
+        assert_eq!(tiny, "max |E − E₀| = 3.000×10⁻⁵ J");
+        assert_eq!(read_number("2.5×10¹²"), Some(2.5e12));
+        assert_eq!(read_number("2.5×10x"), None);
+        assert_eq!(quantity_in_units("Position", "E₀ = ", f, "J"), "Position");
+        assert_eq!(quantity_in_units("E₀ = many", "E₀ = ", f, "J"), "E₀ = many");
+    }
 
     fn si(mass: f64, k: f64) -> UnitSystem {
         UnitSystem::Si(Units::new(mass, k).expect("valid units"))

@@ -41,10 +41,10 @@ async function shown(page, chapter) {
   }, chapter);
 }
 
-async function openChapter(query) {
+async function openChapter(query, chapter = '1') {
   const opened = await openPage(site.browser, `${site.origin}/${query}`);
   await waitReady(opened.page);
-  await opened.page.evaluate(() => window.relativisticSprings.widget('1').set_playing(false));
+  await opened.page.evaluate((c) => window.relativisticSprings.widget(c).set_playing(false), chapter);
   return opened;
 }
 
@@ -129,6 +129,15 @@ test('a link asks for SI units; a bad mass in it is ignored with the usual note'
   assert.match(now.exact, /^7\.38068 s \(/, 'SI with the default 1 kg');
   const note = await opened.page.textContent('[data-widget="1"] .url-note');
   assert.match(note, /mass = "?heavy"?: is not a number; must be a finite number > 0/);
+  assert.deepEqual(opened.problems, []);
+  await opened.context.close();
+
+  // One run: the energy plot's title quotes the release energy, in joules too (a = 1 on 1 kg:
+  // E₀ = m c² a²/2 = 4.494×10¹⁶ J).
+  opened = await openChapter('?chapter=intro&units=si', 'intro');
+  const energyTitle = await opened.page.$eval('[data-widget="intro"] figure[data-plot-kind="energy"] canvas.axes',
+    (c) => JSON.parse(c.dataset.labels).filter((l) => l.kind === 'title').map((l) => l.text).join(' '));
+  assert.match(energyTitle, /E₀ = \S+ J,/, energyTitle);
   assert.deepEqual(opened.problems, []);
   await opened.context.close();
 });
