@@ -312,3 +312,34 @@ fn the_minus_the_placeholder_shows_is_a_minus() {
     page.set("a", " +0,03 ");
     assert_eq!(page.state()["values"]["a"], "0.03");
 }
+
+#[test]
+fn a_release_set_by_hand_shows_its_value_and_note_until_the_drag_ends() {
+    use relativistic_springs::web::snapshot::DragNote;
+    let page = Page::new(Chapter::Delayed);
+    let mut snapshot = Snapshot::take(
+        &page.settings,
+        &page.runner,
+        &Theme::light(),
+        &UnitSystem::Natural,
+    );
+    let none: Value = serde_json::from_str(&snapshot.to_json()).expect("JSON");
+    assert!(none["drag"].is_null(), "no drag: null");
+    let note = DragNote {
+        setting: "v1",
+        message: "Mass 1 start speed v₁ must be … The drag stops at 0.95.".into(),
+        releasable: true,
+    };
+    snapshot.set_drag("0.95".into(), note);
+    let state: Value = serde_json::from_str(&snapshot.to_json()).expect("JSON");
+    assert_eq!(
+        state["values"]["v1"], "0.95",
+        "the field shows the dragged value"
+    );
+    assert_eq!(state["values"]["a"], "0.05", "the others keep theirs");
+    assert_eq!(state["drag"]["setting"], "v1");
+    assert_eq!(state["drag"]["releasable"], true);
+    assert!(state["drag"]["message"]
+        .as_str()
+        .is_some_and(|m| m.ends_with("stops at 0.95.")));
+}

@@ -53,26 +53,36 @@ function logSlider(setting) {
 
 /**
  * Builds the widget's settings controls in `root` (a copy of the page's widget template) for
- * `chapter`, its entry in the page description `page`. The readouts, events, presets and the
- * note are drawn from the widget's snapshot by render().
+ * `chapter`, its entry in the page description `page`, keeping only those of the control set
+ * called `controls` (the description's `controlSets`: "basic" keeps play, reset, the
+ * amplitude and the presets, for a compact embed). The readouts, events, presets and the note
+ * are drawn from the widget's snapshot by render().
  */
-export function buildControls(root, chapter, page) {
+export function buildControls(root, chapter, page, controls = "full") {
+  const keeps = page.controlSets.find((c) => c.name === controls)?.keeps;
+  const shown = (name) => !keeps || keeps.includes(name);
+  root.classList.toggle("compact", Boolean(keeps));
   const settings = new Map(page.settings.map((s) => [s.name, s]));
   const params = root.querySelector(".params");
-  for (const name of chapter.fields) params.append(field(settings.get(name), chapter.choices?.[name]));
+  for (const name of chapter.fields.filter(shown)) params.append(field(settings.get(name), chapter.choices?.[name]));
   const transport = root.querySelector(".transport");
-  for (const name of chapter.settings) {
+  for (const button of transport.querySelectorAll("[data-action]")) button.hidden = !shown(button.dataset.action);
+  for (const part of root.querySelectorAll("[data-control]")) part.hidden = !shown(part.dataset.control);
+  for (const name of chapter.settings.filter(shown)) {
     const setting = settings.get(name);
     if (setting.input === "log-slider") transport.append(logSlider(setting));
   }
 }
 
-/** Shows `message` beside the control named `name` (empty message clears it). */
-function showError(root, name, message) {
+/**
+ * Shows `message` beside the control named `name` (empty message clears it); the field is
+ * marked invalid unless `invalid` says otherwise (a drag stopped at a limit holds a good value).
+ */
+export function showError(root, name, message, invalid = Boolean(message)) {
   const slot = root.querySelector(`[data-error-for="${name}"]`);
   const input = root.querySelector(`[data-param="${name}"]`);
-  if (slot) slot.textContent = message;
-  if (input) input.setAttribute("aria-invalid", message ? "true" : "false");
+  if (slot && slot.textContent !== message) slot.textContent = message;
+  if (input) input.setAttribute("aria-invalid", invalid ? "true" : "false");
 }
 
 function clearErrors(root) {
@@ -114,7 +124,8 @@ function renderValues(root, state) {
   for (const input of root.querySelectorAll("[data-param]")) {
     const name = input.dataset.param;
     const value = state.values[name];
-    if (value === undefined || input.getAttribute("aria-invalid") === "true") continue;
+    const dragged = state.drag?.setting === name; // a release set on the scene: shown live
+    if (value === undefined || (input.getAttribute("aria-invalid") === "true" && !dragged)) continue;
     if (input.dataset.log) {
       const exponent = String(Math.log10(Number(value)));
       if (document.activeElement !== input) input.value = exponent;
@@ -145,6 +156,7 @@ export function render(root, widget, force = false) {
   scrub.value = String(state.row);
   scrub.setAttribute("aria-valuetext", `τ = ${state.tau.toFixed(3)}`);
   renderValues(root, state);
+  if (state.drag) showError(root, state.drag.setting, state.drag.message, !state.drag.releasable);
   renderPresets(root, state);
   setText(root.querySelector('[data-show="note"]'), state.note);
   renderReadouts(root.querySelector(".readouts"), state);

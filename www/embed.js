@@ -23,6 +23,51 @@ export function startEmbed(chapter) {
   report();
 }
 
+/** The width (CSS px) at which the Embed dialog measures a widget's height. */
+export const MEASURE_WIDTH = 800;
+
+let stopMeasuring = () => {}; // ends the measurement under way, if any
+
+/**
+ * Loads `embedUrl` (an embed link on this site) in a frame off screen, `MEASURE_WIDTH` px wide,
+ * and resolves to the height its widget reports once it has stopped changing, or null if it
+ * says nothing within 15 s or a newer measurement replaces it. The frame is removed either way.
+ */
+export function measureEmbed(embedUrl) {
+  stopMeasuring();
+  return new Promise((resolve) => {
+    const frame = document.createElement("iframe");
+    frame.setAttribute("aria-hidden", "true");
+    frame.tabIndex = -1;
+    frame.className = "embed-measure";
+    frame.style.cssText = `position: fixed; left: -${2 * MEASURE_WIDTH}px; top: 0; width: ${MEASURE_WIDTH}px; height: 600px; border: 0; opacity: 0; pointer-events: none;`;
+    let height = null;
+    let quiet = 0;
+    const done = () => {
+      stopMeasuring = () => {};
+      window.removeEventListener("message", onMessage);
+      clearTimeout(quiet);
+      clearTimeout(limit);
+      frame.remove();
+      resolve(height);
+    };
+    const onMessage = (event) => {
+      if (event.source !== frame.contentWindow || event.data?.type !== HEIGHT_MESSAGE) return;
+      height = Math.ceil(Number(event.data.height));
+      clearTimeout(quiet);
+      quiet = setTimeout(done, 700); // the widget settles within a few frames once drawn
+    };
+    const limit = setTimeout(done, 15000);
+    stopMeasuring = () => {
+      height = null;
+      done();
+    };
+    window.addEventListener("message", onMessage);
+    frame.src = embedUrl;
+    document.body.append(frame);
+  });
+}
+
 /** Escapes text for an HTML attribute value in double quotes (the snippet is shown as text). */
 function attr(text) {
   return text.replace(/&/g, "&amp;").replace(/"/g, "&quot;").replace(/</g, "&lt;");

@@ -1,7 +1,7 @@
 // Bootstrapping: load the wasm module and its page description (chapters, settings,
 // readouts), build the navigation from it, show one chapter at a time, drive the active widget
 // from requestAnimationFrame, keep the URL in step with the state, and map the keyboard.
-import init, { Widget, core_steps_per_second, page_description } from "../pkg/relativistic_springs.js";
+import init, { Widget, core_steps_per_second, page_description, plots_left_out } from "../pkg/relativistic_springs.js";
 import { chapterIds, parseQuery, restoreValues, toQuery, widgetState } from "./state.js";
 import { startEmbed } from "./embed.js";
 import { attachShare, menuChoices, showIgnored } from "./share.js";
@@ -9,6 +9,7 @@ import { buildControls, render, wireControls } from "./controls.js";
 import { startTheme, themeInEffect, themeMenu } from "./theme.js";
 import { applyUnits, startUnits, unitsMenu } from "./units.js";
 import { wirePlots } from "./plots.js";
+import { wireDrag } from "./drag.js";
 
 const widgets = new Map();          // chapter -> { widget, root }; each keeps its state while hidden
 let active = null;                  // chapter shown now
@@ -19,6 +20,7 @@ let page = null;                    // the page description (Rust's page_descrip
 let theme = null;                   // the page's theme (www/theme.js): what was asked, if anything
 let units = null;                   // the page's units (www/units.js)
 let linkUnits = null;               // the units a link asked for, checked by the first widget
+let linkView = null;                // { chapter, plots, controls }: what the opening link's widget shows
 const reducedMotion = window.matchMedia("(prefers-reduced-motion: reduce)").matches;
 
 function reportFailure(error) {
@@ -33,8 +35,10 @@ function ensureWidget(chapter, values) {
   if (widgets.has(chapter)) return widgets.get(chapter);
   const root = document.querySelector(`[data-widget="${chapter}"]`);
   const described = page.chapters.find((c) => c.id === chapter);
+  const view = linkView?.chapter === chapter ? linkView : { plots: "", controls: page.controlSets[0].name };
   root.append(document.getElementById("widget-template").content.cloneNode(true));
-  buildControls(root, described, page);
+  buildControls(root, described, page, view.controls);
+  if (view.plots) root.dataset.plots = view.plots; // the widget shows the plots a link names
   let widget;
   try {
     widget = new Widget(chapter, root);
@@ -47,19 +51,21 @@ function ensureWidget(chapter, values) {
     return null;
   }
   widget.set_theme(themeInEffect(theme.asked()));
+  if (view.plots) linkIgnored.push(...[...plots_left_out(chapter, view.plots)].map(([value, reason]) => ({ name: "plots", value, reason })));
   if (linkUnits) linkIgnored.push(...unitsFromLink(widget));
   applyUnits(widget, units.current());
-  const entry = { widget, root };
+  const entry = { widget, root, controls: view.controls };
   widgets.set(chapter, entry);
   // What a link asked for and the widget refused is listed in the note (showIgnored): each
   // field keeps showing the value in use.
   const ignored = [...linkIgnored.splice(0), ...restoreValues(widget, values, described, page, menuChoices(root))];
   wireControls(root, widget, () => updateUrl("replace"));
+  wireDrag(root, widget, () => updateUrl("replace"));
   wirePlots(root, widget, () => {
     render(root, widget); // a plot may have moved the cursor
     updateUrl("replace");
   });
-  attachShare(root, widget, described, () => widgetState(chapter, widget, embedded, theme.asked(), units.current()), embedded);
+  attachShare(root, widget, described, () => widgetState(chapter, widget, embedded, theme.asked(), units.current(), view.controls), embedded, page);
   showIgnored(root, ignored);
   if (!reducedMotion) widget.set_playing(true);
   render(root, widget);
@@ -107,7 +113,7 @@ function updateUrl(mode) {
   if (!active) return;
   const entry = widgets.get(active);
   const asked = theme.asked();
-  const query = toQuery(entry ? widgetState(active, entry.widget, embedded, asked, units.current()) : { chapter: active, embed: embedded, theme: asked, units: units.current(), values: {} });
+  const query = toQuery(entry ? widgetState(active, entry.widget, embedded, asked, units.current(), entry.controls) : { chapter: active, embed: embedded, theme: asked, units: units.current(), values: {} });
   if (query === window.location.search) return;
   if (mode === "push") history.pushState(null, "", query);
   else history.replaceState(null, "", query);
@@ -149,9 +155,9 @@ function loop(now) {
 
 // Keys the focused control uses itself: text fields, selects and sliders take arrows and
 // space; a button takes space (it presses it) but not the arrows; a focused plot takes the
-// arrows (its crosshair, see www/plots.js).
+// arrows (its crosshair, see www/plots.js), and so does a focused scene handle (www/drag.js).
 function ownsKey(target, key) {
-  const control = key === " " ? "input, select, textarea, button" : "input, select, textarea, .layers";
+  const control = key === " " ? "input, select, textarea, button" : "input, select, textarea, .layers, [data-handle]";
   return target.closest(control) !== null;
 }
 
@@ -205,6 +211,7 @@ async function main() {
     for (const entry of widgets.values()) entry?.widget.set_theme(name);
   });
   linkUnits = state.units;
+  linkView = { chapter: state.chapter, ...state.view };
   units = startUnits(null);
   if (embedded) startEmbed(state.chapter);
   showChapter(state.chapter, state.values, "replace");

@@ -2,7 +2,7 @@
 // plot, and the note listing what a link asked for that was ignored. Everything from a URL is
 // shown with textContent or as a form value, never as HTML.
 import { describeIgnored, linkTo } from "./state.js";
-import { embedSnippet } from "./embed.js";
+import { embedSnippet, measureEmbed, MEASURE_WIDTH } from "./embed.js";
 import { csvBlob, download, fileName, pngBlob, svgBlob } from "./export.js";
 
 function el(tag, props = {}, children = []) {
@@ -77,7 +77,41 @@ function fillPicker(picker, labels) {
   picker.value = String(Math.max(0, keep));
 }
 
-function buildBar(embedded) {
+/**
+ * The Embed dialog's choices: which of the chapter's plots the embedded widget shows and
+ * whether it has every control or the basic ones, with the height they come to.
+ */
+function embedOptions(chapter, page) {
+  const plots = chapter.plots.map((p) => el("label", { class: "embed-plot" }, [
+    el("input", { type: "checkbox", checked: true, "data-embed-plot": p.name }), ` ${p.name}`,
+  ]));
+  const basic = page.controlSets.find((c) => c.keeps);
+  // The controls it keeps, by their labels where they are settings ("Amplitude a").
+  const named = (name) => (page.settings.find((s) => s.name === name)?.label ?? name).toLowerCase();
+  const controls = basic ? [el("label", {}, [
+    el("input", { type: "checkbox", "data-embed-controls": basic.name }),
+    ` Basic controls only (${basic.keeps.map(named).join(", ")})`,
+  ])] : [];
+  return el("fieldset", { class: "embed-options" }, [
+    el("legend", { text: "What the embedded widget shows" }),
+    el("div", { class: "embed-plots", role: "group", "aria-label": "Plots" }, [el("span", { text: "Plots:" }), ...plots]),
+    ...controls,
+    el("p", { class: "embed-height", "data-embed-height": "", role: "status" }),
+  ]);
+}
+
+/** The plots and control set the Embed dialog's choices ask for (empty plots: all of them). */
+function chosenView(panel) {
+  const boxes = [...panel.querySelectorAll("[data-embed-plot]")];
+  const ticked = boxes.filter((b) => b.checked).map((b) => b.dataset.embedPlot);
+  const basic = panel.querySelector("[data-embed-controls]");
+  return {
+    plots: ticked.length === boxes.length || ticked.length === 0 ? "" : ticked.join(","),
+    controls: basic?.checked ? basic.dataset.embedControls : "full",
+  };
+}
+
+function buildBar(embedded, chapter, page) {
   const bar = el("div", { class: "share", role: "group", "aria-label": "Share and export" });
   if (!embedded) {
     bar.append(el("button", { type: "button", "data-share": "link", text: "Copy link" }));
@@ -94,6 +128,7 @@ function buildBar(embedded) {
   const link = el("input", { type: "text", readOnly: true, "data-share-field": "link", "aria-label": "Link to this state", hidden: true });
   const snippet = el("textarea", { readOnly: true, rows: 5, "data-share-field": "embed", "aria-label": "Embed snippet (HTML)" });
   const panel = el("div", { class: "share-panel", "data-share-panel": "", hidden: true }, [
+    ...(embedded ? [] : [embedOptions(chapter, page)]),
     el("p", { text: "Paste this into your course notes (any page that allows iframes). The script line is optional: it lets the frame take the height of the widget." }), snippet,
   ]);
   bar.append(link, panel);
@@ -130,10 +165,10 @@ function addPlotButtons(root, widget, chapter) {
 /**
  * Adds the share and export controls to the widget in `root` of `chapter` (its entry in the
  * page description). `current()` returns the state to link to (the page's, read from the
- * widget); `embedded` leaves out Copy link and Embed.
+ * widget); `embedded` leaves out Copy link and Embed; `page` is the page description.
  */
-export function attachShare(root, widget, chapter, current, embedded = false) {
-  const bar = buildBar(embedded);
+export function attachShare(root, widget, chapter, current, embedded, page) {
+  const bar = buildBar(embedded, chapter, page);
   const picker = runPicker();
   bar.querySelector('[data-share="csv"]').before(picker);
   fillPicker(picker, widget.export_run_labels());
@@ -143,6 +178,36 @@ export function attachShare(root, widget, chapter, current, embedded = false) {
   if (controls) controls.after(bar);
   else root.append(bar);
   addPlotButtons(root, widget, chapter);
+  // The snippet for the dialog's choices: at once with the height of the widget on this page,
+  // then with the height measured in a hidden frame of the chosen widget (www/embed.js).
+  let measuring = 0;
+  const showSnippet = async (copy) => {
+    const panel = bar.querySelector("[data-share-panel]");
+    const state = { ...current(), embed: true, view: chosenView(panel) };
+    const url = linkTo(state);
+    const title = `Relativistic Springs: ${document.querySelector(`#h-${chapter.id}`)?.textContent ?? chapter.title}`;
+    const hosted = !document.documentElement.hasAttribute("data-single-file");
+    const field = bar.querySelector('[data-share-field="embed"]');
+    const fill = (height) => embedSnippet(url, height, title, hosted);
+    if (copy) await offer(bar, field, fill(root.getBoundingClientRect().height + 24), "Embed snippet");
+    else field.value = fill(root.getBoundingClientRect().height + 24);
+    const heightNote = panel.querySelector("[data-embed-height]");
+    const ticket = ++measuring;
+    delete heightNote.dataset.height;
+    heightNote.textContent = `Measuring the height at ${MEASURE_WIDTH} px wide…`;
+    const height = await measureEmbed(url);
+    if (ticket !== measuring) return; // the choices changed meanwhile
+    if (height === null) {
+      heightNote.textContent = "The height could not be measured; the script line fits the frame to its widget.";
+      return;
+    }
+    heightNote.dataset.height = String(height);
+    heightNote.textContent = `Height: ${height} px at ${MEASURE_WIDTH} px wide (the script line fits the frame at other widths).`;
+    field.value = fill(height);
+  };
+  bar.addEventListener("change", (event) => {
+    if (event.target.closest(".embed-options")) showSnippet(false);
+  });
   bar.addEventListener("click", (event) => {
     const action = event.target.closest("[data-share]")?.dataset.share;
     if (action === "full") {
@@ -155,12 +220,7 @@ export function attachShare(root, widget, chapter, current, embedded = false) {
       const open = panel.hidden;
       panel.hidden = !open;
       button.setAttribute("aria-expanded", String(open));
-      if (!open) return;
-      const state = { ...current(), embed: true };
-      const title = `Relativistic Springs: ${document.querySelector(`#h-${chapter.id}`)?.textContent ?? chapter.title}`;
-      const height = root.getBoundingClientRect().height + 24;
-      const hosted = !document.documentElement.hasAttribute("data-single-file");
-      offer(bar, bar.querySelector('[data-share-field="embed"]'), embedSnippet(linkTo(state), height, title, hosted), "Embed snippet");
+      if (open) showSnippet(true);
     } else if (action === "csv") {
       const run = Number(picker.value) || 0;
       const labels = widget.export_run_labels();

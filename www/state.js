@@ -4,6 +4,7 @@
 // state = { chapter: one of the page description's chapter ids, embed: boolean,
 //           theme: one of the description's themes or null (follow the reader's preference),
 //           units: null (nondimensional) or { system, mass, k } as the link gives them,
+//           view: { plots: "" or the plots a link names, controls: a control set's name },
 //           values: { name: "string value", ... } }
 // The widget (Rust) owns the meaning of every value: it parses and validates each one
 // (widget.set_param throws an Error with a readable message) and says which of its settings
@@ -24,8 +25,9 @@ export function chapterIds(page) {
 
 /**
  * Reads a state from a query string such as "?chapter=2&a=0.05&embed=1", against the page
- * description `page`. Returns { chapter, embed, theme, units, values, ignored, unknownChapter }:
- * `units` is null or { system, mass, k } (strings; the widget checks mass and k); `values`
+ * description `page`. Returns { chapter, embed, theme, units, view, values, ignored,
+ * unknownChapter }: `units` is null or { system, mass, k } (strings; the widget checks mass
+ * and k); `view` is what a compact embed shows (the widget checks the plot names); `values`
  * holds every other parameter as given (the widget validates them, see restoreValues);
  * `ignored` lists what was refused here (an unknown chapter, a bad embed flag, a repeated or
  * overlong parameter).
@@ -42,6 +44,8 @@ export function parseQuery(search, page) {
   let theme = null;
   let unitsAsked = null; // what the link says of the units, field by field
   let unknownChapter = null;
+  const view = { plots: "", controls: page.controlSets[0].name };
+  const controlSets = page.controlSets.map((c) => c.name);
   for (const [name, value] of query) {
     if (seen.has(name)) {
       ignored.push(ignoredItem(name, value, "given more than once; the first value is used"));
@@ -63,6 +67,11 @@ export function parseQuery(search, page) {
     } else if (name === "units") {
       if (page.units.includes(value)) unitsAsked = { ...unitsAsked, system: value };
       else ignored.push(ignoredItem(name, value, `must be one of ${page.units.join(", ")}; showing nondimensional values`));
+    } else if (name === "controls") {
+      if (controlSets.includes(value)) view.controls = value;
+      else ignored.push(ignoredItem(name, value, `must be one of ${controlSets.join(", ")}; showing every control`));
+    } else if (name === "plots" && value.length <= 4 * page.maxValueChars) {
+      view.plots = value; // the widget keeps the names of its chapter's plots (Widget::new reads them from its root)
     } else if ((name === "mass" || name === "k") && value.length <= page.maxValueChars) {
       unitsAsked = { ...unitsAsked, [name]: value };
     } else if (value.length > page.maxValueChars) {
@@ -72,17 +81,20 @@ export function parseQuery(search, page) {
     }
   }
   const units = unitsAsked && { system: "natural", mass: "", k: "", ...unitsAsked };
-  return { chapter, embed, theme, units, values, ignored, unknownChapter };
+  return { chapter, embed, theme, units, view, values, ignored, unknownChapter };
 }
 
 /**
  * Writes a state as a relative query string ("?chapter=...&...", plus "&embed=1" if embedded and
- * "&theme=..." if a theme was asked for, "&units=si&mass=...&k=..." for SI units).
+ * "&theme=..." if a theme was asked for, "&units=si&mass=...&k=..." for SI units, "&plots=..."
+ * and "&controls=..." for a widget that shows less than all of it).
  */
 export function toQuery(state) {
   const query = new URLSearchParams();
   query.set("chapter", state.chapter);
   for (const [name, value] of Object.entries(state.values)) query.set(name, value);
+  if (state.view?.plots) query.set("plots", state.view.plots);
+  if (state.view?.controls && state.view.controls !== "full") query.set("controls", state.view.controls);
   if (state.embed) query.set("embed", "1");
   if (state.theme) query.set("theme", state.theme);
   if (state.units?.system === "si") {
@@ -100,11 +112,14 @@ export function linkTo(state, href = window.location.href) {
   return url.href;
 }
 
-/** The state of one chapter's widget, read back from the widget itself (and the page's theme). */
-export function widgetState(chapter, widget, embed = false, theme = null, units = null) {
+/**
+ * The state of one chapter's widget, read back from the widget itself (and the page's theme,
+ * units and the widget's control set).
+ */
+export function widgetState(chapter, widget, embed = false, theme = null, units = null, controls = "full") {
   const values = {};
   for (const [name, value] of widget.state_pairs()) values[name] = value;
-  return { chapter, embed, theme, units, values };
+  return { chapter, embed, theme, units, view: { plots: widget.plots_value(), controls }, values };
 }
 
 /**

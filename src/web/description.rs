@@ -12,6 +12,7 @@ use super::figures::caption;
 use super::json::{array, object, text};
 use super::readout::Readout;
 use super::setting_specs::{Input, SettingSpec, MAX_VALUE_CHARS, SETTINGS};
+use super::view_choice::{ControlSet, PLOT_KINDS};
 
 /// The name a chapter's files carry: `intro`, `ch2`, ...
 fn file_part(c: Chapter) -> String {
@@ -119,7 +120,24 @@ pub fn page_description() -> String {
         ("themes", array(THEMES.iter().map(|t| text(t)))),
         ("units", array(UnitSystem::NAMES.iter().map(|t| text(t)))),
         ("maxValueChars", MAX_VALUE_CHARS.to_string()),
+        (
+            "plotKinds",
+            array(PLOT_KINDS.iter().map(|k| text(k.name()))),
+        ),
+        (
+            "controlSets",
+            array(ControlSet::ALL.iter().map(|&c| control_set(c))),
+        ),
     ])
+}
+
+/// A control set for a compact embed: its name and the controls it keeps (absent: all).
+fn control_set(c: ControlSet) -> String {
+    let mut fields = vec![("name", text(c.name()))];
+    if let Some(keeps) = c.keeps() {
+        fields.push(("keeps", array(keeps.iter().map(|k| text(k)))));
+    }
+    object(&fields)
 }
 
 #[cfg(target_arch = "wasm32")]
@@ -165,6 +183,10 @@ mod tests {
         );
         assert!(d.contains("\"themes\":[\"light\",\"dark\",\"projector\"]"));
         assert!(d.contains("\"units\":[\"natural\",\"si\"]"));
+        assert!(d.contains(
+            "\"controlSets\":[{\"name\":\"full\"},{\"name\":\"basic\",\"keeps\":[\"play\",\"reset\",\"a\",\"preset\"]}]"
+        ));
+        assert!(d.contains("\"plotKinds\":[\"position\",\"velocity\","));
         assert_eq!(file_part(Chapter::Delayed), "ch2");
         assert_eq!(file_part(Chapter::Closing), "closing");
     }

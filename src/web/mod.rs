@@ -9,6 +9,7 @@ pub mod chapter;
 pub mod clock;
 pub mod description;
 pub mod display_units;
+pub mod drag;
 pub mod energy_scale;
 pub mod event_list;
 pub mod export;
@@ -31,6 +32,7 @@ pub mod setting_specs;
 pub mod settings;
 pub mod snapshot;
 pub mod track;
+pub mod view_choice;
 
 #[cfg(target_arch = "wasm32")]
 mod bench;
@@ -47,11 +49,17 @@ mod scene;
 #[cfg(target_arch = "wasm32")]
 mod scene_bars;
 #[cfg(target_arch = "wasm32")]
+mod scene_handles;
+#[cfg(target_arch = "wasm32")]
 mod scene_parts;
 #[cfg(target_arch = "wasm32")]
 mod surface;
 #[cfg(target_arch = "wasm32")]
 mod widget;
+#[cfg(target_arch = "wasm32")]
+mod widget_choice;
+#[cfg(target_arch = "wasm32")]
+mod widget_drag;
 #[cfg(target_arch = "wasm32")]
 mod widget_plots;
 

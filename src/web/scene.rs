@@ -3,7 +3,9 @@
 //! scale bar, the light-speed gauge and the energy bars; for the delayed models the light
 //! signals on their way to each test mass, and the "ghost" of where it sees its partner (the
 //! partner at the retarded time). Where everything goes is `scene_layout`'s (plain, tested
-//! natively); the canvas also carries that layout in `data-scene` for tools and tests.
+//! natively); the canvas also carries that layout in `data-scene` for tools and tests. While a
+//! release is set by hand (`drag`), the main run's lane shows that release instead, with the
+//! handles a pointer or a key can take.
 
 use wasm_bindgen::JsValue;
 use web_sys::{CanvasRenderingContext2d, HtmlCanvasElement};
@@ -15,9 +17,11 @@ use crate::trace::{Column, Trace};
 
 use super::chain_shape::{bunching_gain, magnified, ShapeLog};
 use super::display_units::{significant, Dimension, UnitSystem};
+use super::drag::{spots, Handle, MainLane, Preview};
 use super::energy_scale::{BarAxis, TotalTracker};
 use super::runner::column_at;
 use super::scene_bars::{draw_bars, Bars};
+use super::scene_handles::{draw_handles, Shown};
 use super::scene_json::{scene_json, DrawnLane, LaneEnergy};
 use super::scene_layout::{lane_spec, layout, LaneLayout};
 use super::scene_parts::{
@@ -26,12 +30,21 @@ use super::scene_parts::{
 use super::surface::Surface;
 use super::track::{drawn_positions, scale_bar};
 
-/// The scene canvas and what it keeps between frames: the largest energy each run has had.
+/// The scene canvas and what it keeps between frames: the largest energy each run has had,
+/// and what a drag on it needs.
 pub struct Scene {
     surface: Surface,
     totals: Vec<TotalTracker>,
     /// The CSS height last given to the canvas.
     height: f64,
+    /// A release being set by hand: drawn in place of the main run's state at the cursor.
+    pub preview: Option<Preview>,
+    /// The handles the main run's lane offers (rings at rest, taken by a pointer or a key).
+    pub handles: Vec<Handle>,
+    /// The handle with the keyboard's focus or being dragged: drawn with a ring round it.
+    pub focus: Option<Handle>,
+    /// The main run's lane as last drawn, for hit tests.
+    pub main: Option<MainLane>,
 }
 
 /// One run's state at the cursor, and where its masses are drawn.
@@ -51,6 +64,10 @@ impl Scene {
             surface: Surface::new(canvas)?,
             totals: Vec::new(),
             height: 0.0,
+            preview: None,
+            handles: Vec::new(),
+            focus: None,
+            main: None,
         })
     }
 
@@ -78,7 +95,10 @@ impl Scene {
         // all of it larger, the lanes laid out for a canvas that much narrower.
         let zoom = scene_zoom(theme);
         let width = f64::from(self.surface.canvas.client_width().max(1)) / zoom;
-        let specs: Vec<_> = runs.iter().map(|r| lane_spec(r, tau)).collect();
+        let mut specs: Vec<_> = runs.iter().map(|r| lane_spec(r, tau)).collect();
+        if let (Some(p), Some(first)) = (&self.preview, specs.first_mut()) {
+            first.extent = p.extent;
+        }
         let scene = layout(width, &specs);
         if (scene.height * zoom - self.height).abs() > 0.5 {
             self.height = scene.height * zoom;
@@ -115,8 +135,28 @@ impl Scene {
                 paint: &paint,
                 units,
                 colours,
+                preview: self.preview.filter(|_| i == 0),
             };
             exported.push(painter.draw(largest, i > 0)?);
+        }
+        self.main = None;
+        if let (Some(run), Some(lane)) = (runs.first(), scene.lanes.first()) {
+            let s = now(run, tau, lane, self.preview.as_ref());
+            let masses = if run.params().is_two_mass() { 2 } else { 1 };
+            let main = MainLane {
+                zoom,
+                lane: *lane,
+                spots: spots(lane, s.px, s.v),
+                masses,
+            };
+            let at_release = self.preview.is_some() || run.row_at(tau) == 0;
+            let shown = Shown {
+                handles: &self.handles,
+                focus: self.focus,
+                at_release,
+            };
+            draw_handles(&self.surface.ctx, &main, s.v, &shown, &paint);
+            self.main = Some(main);
         }
         self.surface
             .canvas
@@ -130,7 +170,17 @@ fn scene_zoom(theme: &Theme) -> f64 {
     (theme.tick_px / 12.0).clamp(1.0, 1.5)
 }
 
-fn now(run: &Run, tau: f64, lane: &LaneLayout) -> Now {
+/// The run's state at `tau`, or the release being set by hand (`preview`).
+fn now(run: &Run, tau: f64, lane: &LaneLayout, preview: Option<&Preview>) -> Now {
+    if let Some(p) = preview {
+        let half = run.params().length / 2.0;
+        return Now {
+            x: [p.drawn[0] - half, p.drawn[1] + half],
+            v: p.v,
+            r: [tau, tau],
+            px: [lane.track.to_px(p.drawn[0]), lane.track.to_px(p.drawn[1])],
+        };
+    }
     let trace = run.trace();
     let at = |c| column_at(trace, c, tau);
     let (x1, x2) = (at(Column::X1), at(Column::X2));
@@ -154,13 +204,15 @@ struct LanePainter<'a> {
     units: &'a UnitSystem,
     /// Mass 1's and mass 2's colours.
     colours: [String; 2],
+    /// The release being set by hand, shown instead of the state at `tau`.
+    preview: Option<Preview>,
 }
 
 impl LanePainter<'_> {
     fn draw(&self, largest_energy: f64, separator: bool) -> Result<DrawnLane, JsValue> {
         let (ctx, lane, paint) = (self.ctx, self.lane, self.paint);
         let two = self.run.params().is_two_mass();
-        let s = now(self.run, self.tau, lane);
+        let s = now(self.run, self.tau, lane, self.preview.as_ref());
         if separator {
             line(
                 ctx,
@@ -206,11 +258,11 @@ impl LanePainter<'_> {
             wall(ctx, t.left - 2.0, lane.rails[0], paint);
             ((t.left - 2.0, lane.rails[0]), (s.px[0], lane.rails[0]))
         };
-        match chain {
+        match chain.filter(|_| self.preview.is_none()) {
             Some((points, _)) => chain_coil(ctx, &points, &paint.muted, 1.6 * paint.line),
             None => coil(ctx, spring.0, spring.1, &paint.muted, 1.6 * paint.line),
         }
-        if self.run.params().model.is_retarded() {
+        if self.run.params().model.is_retarded() && self.preview.is_none() {
             self.signals(&s)?;
         }
         let count = if two { 2 } else { 1 };

@@ -212,6 +212,15 @@ pub fn ghost(
     Ok(())
 }
 
+/// A plain ring of radius `r`: a speed handle at rest, or the ring round a focused handle.
+pub fn ring(ctx: &CanvasRenderingContext2d, at: (f64, f64), r: f64, colour: &str, width: f64) {
+    ctx.begin_path();
+    let _ = ctx.arc(at.0, at.1, r, 0.0, TAU);
+    ctx.set_stroke_style_str(colour);
+    ctx.set_line_width(width);
+    ctx.stroke();
+}
+
 /// A light pulse on its way.
 pub fn pulse(ctx: &CanvasRenderingContext2d, x: f64, y: f64, paint: &Paint) {
     let r = 4.5;

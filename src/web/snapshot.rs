@@ -84,6 +84,18 @@ pub struct EventItem {
     pub text: String,
 }
 
+/// A release being set by hand on the scene: the setting dragged, what the page says of it
+/// (beside that setting's field) and whether the value reached can be released.
+#[derive(Debug, Clone, PartialEq)]
+pub struct DragNote {
+    /// The setting the drag changes (`a`, `x2`, `v1`, `v2`).
+    pub setting: &'static str,
+    /// Why the drag stopped at a limit, or why the value reached cannot be released; or "".
+    pub message: String,
+    /// Whether ending the drag here starts a run.
+    pub releasable: bool,
+}
+
 /// Everything the page shows of one widget.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Snapshot {
@@ -115,6 +127,8 @@ pub struct Snapshot {
     pub events: Vec<EventItem>,
     /// The readouts are in SI units (time t in seconds, not τ).
     pub units_si: bool,
+    /// A release being set by hand (its value is in `values`), if any.
+    pub drag: Option<DragNote>,
 }
 
 fn css(theme: &Theme, colour: usize) -> String {
@@ -192,6 +206,7 @@ impl Snapshot {
             readouts: readout_table(runner.runs(), runner.view_tau(), units),
             units_si: units.is_si(),
             events: Vec::new(),
+            drag: None,
         };
         s.follow(runner);
         s.events = listed(runner.runs(), s.tau)
@@ -269,7 +284,20 @@ impl Snapshot {
             ("runs", array(runs)),
             ("readouts", self.readouts_json()),
             ("events", array(events)),
+            (
+                "drag",
+                self.drag.as_ref().map_or_else(|| "null".into(), drag_json),
+            ),
         ])
+    }
+
+    /// Shows a release being set by hand: its setting's value is `value` (as text) and the
+    /// note is `note`.
+    pub fn set_drag(&mut self, value: String, note: DragNote) {
+        if let Some(slot) = self.values.iter_mut().find(|(n, _)| *n == note.setting) {
+            slot.1 = value;
+        }
+        self.drag = Some(note);
     }
 
     fn readouts_json(&self) -> String {
@@ -289,4 +317,12 @@ impl Snapshot {
             .map(|cells| array(cells.iter().map(|c| text(c))));
         object(&[("columns", array(columns)), ("rows", array(rows))])
     }
+}
+
+fn drag_json(d: &DragNote) -> String {
+    object(&[
+        ("setting", text(d.setting)),
+        ("message", text(&d.message)),
+        ("releasable", boolean(d.releasable)),
+    ])
 }

@@ -21,6 +21,8 @@ use super::scene::Scene;
 use super::selection::{Layout, Selection};
 use super::settings::Settings;
 use super::snapshot::{PlayAction, Snapshot};
+use super::view_choice::choose_plots;
+use super::widget_drag::Held;
 
 /// Readouts and events refresh at most this often while playing (ms); the cursor, every frame.
 const READOUT_MS: f64 = 150.0;
@@ -35,9 +37,9 @@ fn js_error(e: SpringsError) -> JsValue {
 /// One chapter's live model: simulations, animation canvas, plots and readouts.
 #[wasm_bindgen]
 pub struct Widget {
-    settings: Settings,
+    pub(super) settings: Settings,
     pub(super) runner: Runner,
-    scene: Scene,
+    pub(super) scene: Scene,
     pub(super) plots: Vec<PlotView>,
     /// How the canvases look.
     pub(super) theme: Theme,
@@ -54,6 +56,8 @@ pub struct Widget {
     snapshot: Snapshot,
     json: String,
     version: u32,
+    /// A release being set by hand on the scene (`widget_drag.rs`).
+    pub(super) held: Option<Held>,
 }
 
 fn find(root: &HtmlElement, selector: &str) -> Result<Element, JsValue> {
@@ -65,6 +69,7 @@ fn find(root: &HtmlElement, selector: &str) -> Result<Element, JsValue> {
 impl Widget {
     /// Builds the widget of `chapter` ("intro", "1", "2", "3", "4", "closing") inside `root`, which
     /// holds a copy of the page's widget template (a `canvas.scene` and a `.plots` container).
+    /// The plots are the chapter's, or those `root`'s `data-plots` names (`view_choice`).
     #[wasm_bindgen(constructor)]
     pub fn new(chapter: &str, root: HtmlElement) -> Result<Widget, JsValue> {
         let chapter: Chapter = chapter.parse().map_err(js_error)?;
@@ -73,8 +78,10 @@ impl Widget {
         let scene = Scene::new(find(&root, "canvas.scene")?.dyn_into::<HtmlCanvasElement>()?)?;
         let container = find(&root, ".plots")?;
         let layout_bar = layout_bar(&container)?;
-        let plots = chapter
-            .plots()
+        // A compact embed's link may choose the plots (the page puts them in `data-plots`).
+        let asked = root.get_attribute("data-plots").unwrap_or_default();
+        let plots = choose_plots(chapter, &asked)
+            .0
             .iter()
             .enumerate()
             .map(|(i, &kind)| PlotView::create(&container, kind, i))
@@ -97,6 +104,7 @@ impl Widget {
             snapshot,
             json: String::new(),
             version: 0,
+            held: None,
         };
         widget.refresh();
         Ok(widget)
@@ -214,6 +222,8 @@ impl Widget {
 
     /// Back to the release at tau = 0, paused, keeping the settings (open runs start again).
     pub fn reset(&mut self) -> Result<(), JsValue> {
+        self.held = None;
+        self.scene.preview = None;
         self.runner.rewind().map_err(js_error)?;
         for plot in &mut self.plots {
             plot.reset();
@@ -398,8 +408,8 @@ impl Widget {
     }
 
     /// The plots' kinds in page order, for export (`export.rs`).
-    pub(super) fn export_plot_kinds(&self) -> &'static [PlotKind] {
-        self.settings.chapter.plots()
+    pub(super) fn export_plot_kinds(&self) -> Vec<PlotKind> {
+        self.plots.iter().map(PlotView::kind).collect()
     }
 
     /// Plot `plot`'s kind and what each of its panels is asked to show, for export.
@@ -453,6 +463,10 @@ impl Widget {
     /// Takes the whole snapshot again.
     fn refresh(&mut self) {
         self.snapshot = Snapshot::take(&self.settings, &self.runner, &self.theme, &self.units);
+        if let Some(held) = &self.held {
+            let (value, note) = held.note();
+            self.snapshot.set_drag(value, note);
+        }
         self.publish();
     }
 

@@ -20,6 +20,7 @@ const PAGE = {
   themes: ['light', 'dark', 'projector'],
   units: ['natural', 'si'],
   maxValueChars: 64,
+  controlSets: [{ name: 'full' }, { name: 'basic', keeps: ['play', 'reset', 'a', 'preset'] }],
 };
 const CH2 = PAGE.chapters[2];
 
@@ -40,6 +41,7 @@ function fakeWidget() {
       values[name] = value;
       applied.push(name);
     },
+    plots_value: () => '',
     state_pairs: () => Object.entries(values).filter(([n, v]) => v !== '' && !(n === 'speed' && v === '2')),
   };
 }
@@ -47,9 +49,9 @@ function fakeWidget() {
 test('a query string is read into chapter, embed flag and values', () => {
   const s = parseQuery('?chapter=2&a=0.05&dt=0.005&method=thesis&embed=1', PAGE);
   assert.deepEqual(s, {
-    chapter: '2', embed: true, theme: null, units: null, values: { a: '0.05', dt: '0.005', method: 'thesis' }, ignored: [], unknownChapter: null,
+    chapter: '2', embed: true, theme: null, units: null, view: { plots: '', controls: 'full' }, values: { a: '0.05', dt: '0.005', method: 'thesis' }, ignored: [], unknownChapter: null,
   });
-  assert.deepEqual(parseQuery('', PAGE), { chapter: 'intro', embed: false, theme: null, units: null, values: {}, ignored: [], unknownChapter: null });
+  assert.deepEqual(parseQuery('', PAGE), { chapter: 'intro', embed: false, theme: null, units: null, view: { plots: '', controls: 'full' }, values: {}, ignored: [], unknownChapter: null });
 });
 
 test('a link may ask for a theme; an unknown one is ignored with a reason and round-trips out', () => {
@@ -156,4 +158,18 @@ test('a value refused before the one it needs is tried again after it (beads bef
   dt = 0.001;
   const still = restoreValues(widget, { N: '1024', dt: '0.002', L: '1' }, CH4, PAGE);
   assert.deepEqual(still.map((i) => [i.name, i.sentence]), [['N', true]], 'refused twice: reported once, in the link\'s order');
+});
+
+test('a compact embed link keeps its plots and control set, and an unknown control set is ignored', () => {
+  const s = parseQuery('?chapter=2&embed=1&plots=position,energy&controls=basic&a=0.05', PAGE);
+  assert.deepEqual(s.view, { plots: 'position,energy', controls: 'basic' });
+  assert.deepEqual(s.values, { a: '0.05' }, 'plots and controls are not widget settings');
+  const back = toQuery({ chapter: '2', embed: true, values: { a: '0.05' }, view: s.view });
+  assert.equal(back, '?chapter=2&a=0.05&plots=position%2Cenergy&controls=basic&embed=1');
+  assert.deepEqual(parseQuery(back, PAGE).view, s.view, 'round trip');
+  assert.equal(toQuery({ chapter: '2', values: {}, view: { plots: '', controls: 'full' } }), '?chapter=2', 'the full widget adds nothing');
+  const bad = parseQuery('?controls=tiny', PAGE);
+  assert.equal(bad.view.controls, 'full');
+  assert.equal(describeIgnored(bad.ignored[0]), 'controls = "tiny": must be one of full, basic; showing every control');
+  assert.deepEqual(widgetState('2', fakeWidget(), true, null, null, 'basic').view, { plots: '', controls: 'basic' });
 });
