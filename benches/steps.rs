@@ -174,12 +174,27 @@ fn measure(
 
 /// Steps a fresh simulation `steps` times; returns the wall time of the stepping alone.
 fn run_steps(p: &Params, steps: u64) -> Result<Duration, String> {
+    Ok(run_workload(p, steps)?.0)
+}
+
+/// The steps one run of a workload takes: `steps` fixed steps, or for the two-mass adaptive
+/// method as many as it needs to cover the same time, steps x dt (a fixed count of adaptive
+/// steps would run far past the fixed runs, to wherever the growing motion stops it).
+fn run_workload(p: &Params, steps: u64) -> Result<(Duration, u64), String> {
     let mut sim = Simulation::new(p).map_err(|e| e.to_string())?;
+    let adaptive = p.method == Method::Adaptive && p.is_two_mass();
     let start = Instant::now();
-    sim.advance(steps).map_err(|e| e.to_string())?;
+    if adaptive {
+        let end = steps as f64 * p.dt;
+        while sim.tau() < end {
+            sim.step().map_err(|e| e.to_string())?;
+        }
+    } else {
+        sim.advance(steps).map_err(|e| e.to_string())?;
+    }
     let wall = start.elapsed();
     black_box(sim.sample());
-    Ok(wall)
+    Ok((wall, sim.steps()))
 }
 
 fn print_throughput(quick: bool) {
@@ -193,8 +208,10 @@ fn print_throughput(quick: bool) {
             .resolved_method()
             .map(|m| m.to_string())
             .unwrap_or_default();
+        // Adaptive two-mass rows cover the fixed rows' time: their own step count.
+        let steps = run_workload(&case.params(), case.steps).map_or(case.steps, |r| r.1);
         let measured = measure(budget, || run_steps(&case.params(), case.steps));
-        let rate = match measured.map(|m| m.rates(case.steps)) {
+        let rate = match measured.map(|m| m.rates(steps)) {
             Ok((cpu, wall)) => format!(
                 "{} | {:.2}",
                 cpu.map_or("-".into(), |r| format!("{:.2}", r / 1e6)),
@@ -208,7 +225,7 @@ fn print_throughput(quick: bool) {
             case.method,
             case.a,
             case.dt,
-            case.steps
+            steps
         );
     }
     println!();
