@@ -12,7 +12,8 @@ wasm-bindgen --target web --no-typescript --out-dir target/wasm-bindgen \
 
 mkdir -p dist/pkg
 cp target/wasm-bindgen/$crate.js dist/pkg/
-node_modules/binaryen/bin/wasm-opt -O3 \
+# -Oz: 2.1 KB less gzipped than -O3 on the opt-level z build (BENCHMARKS.md, "Why the wasm is built for size").
+node_modules/binaryen/bin/wasm-opt -Oz \
   --enable-bulk-memory --enable-nontrapping-float-to-int --enable-reference-types \
   --enable-sign-ext --enable-mutable-globals \
   "target/wasm-bindgen/${crate}_bg.wasm" -o "dist/pkg/${crate}_bg.wasm"
