@@ -201,11 +201,24 @@ fn every_run_has_its_readouts_and_the_fast_run_says_so() {
 #[test]
 fn a_long_combined_run_predicts_the_period_at_its_current_amplitude() {
     // Issue 9: after a long chapter 3 run the period at the current amplitude, not at the
-    // release, stands beside the measured one. The trace has long thinned itself by then.
+    // release, stands beside the measured one, read from the adaptive run's uneven rows.
     let mut page = Page::new(Chapter::Combined);
-    page.runner.advance_live(3_000_000);
+    // Chapter 3's accurate method is the adaptive one: to tau = 6000 (3 million steps of
+    // dt = 0.002 with fixed RK4), in uneven steps.
+    page.runner.advance_live_until(6000.0, u64::MAX);
     let run = &page.runner.runs()[0];
-    assert!(run.trace().stride() > 16);
+    assert!(
+        run.tau() >= 6000.0 && run.stopped().is_none(),
+        "{} {:?} after {} steps",
+        run.tau(),
+        run.stopped(),
+        run.steps()
+    );
+    assert!(
+        run.steps() < 100_000,
+        "uneven steps: {} of them (RK4: 3 million)",
+        run.steps()
+    );
     let s = page.state();
     let measured = number(&readout(&s, 0, "period"));
     let predicted = number(&readout(&s, 0, "exact"));
@@ -342,4 +355,48 @@ fn a_release_set_by_hand_shows_its_value_and_note_until_the_drag_ends() {
     assert!(state["drag"]["message"]
         .as_str()
         .is_some_and(|m| m.ends_with("stops at 0.95.")));
+}
+
+#[test]
+fn figures_two_point_two_and_three_point_two_open_adaptive_and_their_readouts_agree_with_rk4() {
+    // "accurate" is the adaptive method here (issue 12); its rows are uneven in time, and the
+    // readouts read them as they read fixed steps: the measured period, the exact or predicted
+    // one and the fastest speed of each run agree with fixed-step RK4 on the same preset.
+    // Figure 2.2 read at tau = 40, before run (c) passes light speed and turns erratic.
+    for (chapter, id, end, at) in [
+        (Chapter::Delayed, "fig2.2", 175.0, 40.0),
+        (Chapter::Combined, "fig3.2", 30.0, 30.0),
+    ] {
+        let mut adaptive = Page::with_preset(chapter, id);
+        let s = adaptive.state();
+        assert_eq!(s["values"]["method"], "accurate", "{id}");
+        let note = s["note"].as_str().unwrap_or("");
+        assert!(
+            note.contains("adaptive") && note.contains(&format!("τ = {end}")),
+            "{id}: the note says what runs: {note}"
+        );
+        for run in adaptive.runner.runs() {
+            assert_eq!(run.params().method, relativistic_springs::Method::Adaptive);
+            assert!(run.tau() >= end - 1e-9 && run.tau() < end + 1.0, "{id}");
+        }
+        let mut rk4 = Page::with_preset(chapter, id);
+        rk4.set("method", "rk4");
+        adaptive.runner.seek(at);
+        rk4.runner.seek(at);
+        let (a, r) = (adaptive.state(), rk4.state());
+        for run in 0..adaptive.runner.runs().len() {
+            for name in ["period", "exact", "vmax"] {
+                let (x, y) = (readout(&a, run, name), readout(&r, run, name));
+                if x == "–" || y == "–" {
+                    assert_eq!(x, y, "{id} run {run} {name}");
+                    continue;
+                }
+                let (x, y) = (number(&x), number(&y));
+                assert!(
+                    (x - y).abs() <= 2e-3 * y.abs(),
+                    "{id} run {run} {name}: adaptive {x}, RK4 {y}"
+                );
+            }
+        }
+    }
 }

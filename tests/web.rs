@@ -10,6 +10,14 @@ use web_sys::{CanvasRenderingContext2d, HtmlCanvasElement, HtmlElement};
 
 wasm_bindgen_test_configure!(run_in_browser);
 
+/// Frames at one instant until the loaded figure is computed (a slice a frame, as on the page;
+/// the clock owes no time, so playback does not move).
+fn computed(w: &mut Widget) {
+    while w.computing() {
+        w.frame(1000.0).expect("frame");
+    }
+}
+
 /// A widget root like the page's template: a scene canvas, a plot container, readouts.
 fn root() -> HtmlElement {
     let document = web_sys::window()
@@ -173,6 +181,7 @@ fn bad_parameters_are_rejected_with_a_message_and_the_run_goes_on() {
 fn presets_load_the_thesis_figures() {
     let mut widget = Widget::new("2", root()).expect("widget");
     widget.load_preset("fig2.2").expect("preset");
+    computed(&mut widget);
     assert_eq!(widget.run_count(), 3);
     assert_eq!(
         (widget.param("dt"), widget.param("steps")),
@@ -193,6 +202,7 @@ fn presets_load_the_thesis_figures() {
 fn figure_one_one_shows_three_releases() {
     let mut widget = Widget::new("1", root()).expect("widget");
     widget.load_preset("fig1.1").expect("preset");
+    computed(&mut widget);
     assert_eq!(widget.run_count(), 3, "figure 1.1 shows three releases");
     assert_eq!(widget.param("a"), "0.3");
     assert_eq!(

@@ -11,6 +11,14 @@ use web_sys::{Element, HtmlElement};
 
 wasm_bindgen_test_configure!(run_in_browser);
 
+/// Frames at one instant until the loaded figure is computed (a slice a frame, as on the page;
+/// the clock owes no time, so playback does not move).
+fn computed(w: &mut Widget) {
+    while w.computing() {
+        w.frame(1000.0).expect("frame");
+    }
+}
+
 /// A widget root like the page's template, plots 640 × 260 CSS px.
 fn root() -> HtmlElement {
     let document = web_sys::window()
@@ -44,6 +52,7 @@ fn figure_one_one() -> (Widget, HtmlElement) {
     let root = root();
     let mut w = Widget::new("1", root.clone()).expect("widget");
     w.load_preset("fig1.1").expect("preset");
+    computed(&mut w);
     w.set_playing(false);
     w.frame(0.0).expect("drawn");
     (w, root)
@@ -202,6 +211,7 @@ fn runs_are_shown_and_hidden_and_split_into_panels() {
     let root = root();
     let mut w = Widget::new("2", root.clone()).expect("widget");
     w.load_preset("fig2.2").expect("preset");
+    computed(&mut w);
     w.set_playing(false);
     w.frame(0.0).expect("drawn");
     assert_eq!(w.layout(), "panels", "figure 2.2 starts in panels");

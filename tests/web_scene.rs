@@ -168,8 +168,8 @@ fn chapter_two_masses_stay_apart_and_the_bars_go_log_as_the_swing_grows() {
         let root = root(width);
         let mut widget = Widget::new("2", root.clone()).expect("widget");
         let mut went_log = false;
-        for (k, steps) in [400u32, 2000, 3000, 3000, 1600].into_iter().enumerate() {
-            widget.advance(steps); // up to τ = 50, past light speed near 48.5
+        for (k, tau) in [2.0, 12.0, 27.0, 42.0, 50.0].into_iter().enumerate() {
+            widget.advance_to(tau); // up to τ = 50, past light speed near 48.5
             widget.frame(16.0 * (k as f64 + 1.0)).expect("frame");
             let lane = at(&get(&scene(&root), "lanes"), 0);
             check_lane(&lane, f64::from(width));

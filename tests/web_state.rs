@@ -10,6 +10,14 @@ use web_sys::HtmlElement;
 
 wasm_bindgen_test_configure!(run_in_browser);
 
+/// Frames at one instant until the loaded figure is computed (a slice a frame, as on the page;
+/// the clock owes no time, so playback does not move).
+fn computed(w: &mut Widget) {
+    while w.computing() {
+        w.frame(1000.0).expect("frame");
+    }
+}
+
 /// A widget root like the page's template: a scene canvas and a plot container.
 fn widget(chapter: &str) -> Widget {
     let document = web_sys::window()
@@ -81,6 +89,7 @@ fn message(err: JsValue) -> String {
 fn a_run_that_ends_says_replay_is_not_pressed_and_replays_from_the_start() {
     let mut w = widget("1");
     w.load_preset("fig1.1").expect("preset");
+    computed(&mut w);
     assert_eq!(
         text(&state(&w), "play"),
         "Replay",
@@ -113,6 +122,7 @@ fn a_run_that_ends_says_replay_is_not_pressed_and_replays_from_the_start() {
 fn reset_returns_to_the_release_paused_from_any_state() {
     let mut w = widget("2");
     w.load_preset("fig2.2").expect("preset");
+    computed(&mut w);
     w.reset().expect("reset"); // finished and paused
     let s = state(&w);
     assert_eq!(
@@ -143,6 +153,7 @@ fn reset_returns_to_the_release_paused_from_any_state() {
 fn step_step_back_and_frame_move_the_thumb() {
     let mut w = widget("3");
     w.load_preset("fig3.2").expect("preset");
+    computed(&mut w);
     w.reset().expect("reset");
     w.step();
     assert_eq!(num(&state(&w), "row"), 1.0);
@@ -161,6 +172,7 @@ fn the_runs_listed_for_csv_are_the_runs_shown_and_each_exports_its_own() {
     assert_eq!(len(&state(&w), "runs"), 2, "relativistic and classical");
     for (id, count) in [("fig1.1", 3)] {
         w.load_preset(id).expect("preset");
+        computed(&mut w);
         let s = state(&w);
         assert_eq!(len(&s, "runs"), count);
         for (i, a) in ["0.3", "1", "1.7"].iter().enumerate() {
@@ -187,6 +199,7 @@ fn the_runs_listed_for_csv_are_the_runs_shown_and_each_exports_its_own() {
 fn every_run_has_its_readouts() {
     let mut w = widget("2");
     w.load_preset("fig2.2").expect("preset");
+    computed(&mut w);
     let s = state(&w);
     assert_eq!(len(&s, "readouts.rows"), 3);
     let vmax = |i| readout(&s, i, "vmax").parse::<f64>().expect("a number");
@@ -199,7 +212,7 @@ fn every_run_has_its_readouts() {
 #[wasm_bindgen_test]
 fn a_long_combined_run_gives_the_period_at_its_current_amplitude() {
     let mut w = widget("3");
-    w.advance(1_000_000);
+    w.advance_to(2000.0); // a million steps of dt = 0.002 with fixed RK4
     let s = state(&w);
     let measured: f64 = readout(&s, 0, "period").parse().expect("measured");
     let exact = readout(&s, 0, "exact");
@@ -219,6 +232,7 @@ fn a_long_combined_run_gives_the_period_at_its_current_amplitude() {
 fn events_show_only_once_reached_and_a_stopped_open_run_ends() {
     let mut w = widget("2");
     w.load_preset("fig2.2").expect("preset");
+    computed(&mut w);
     assert!(len(&state(&w), "events") > 0);
     w.seek(0.0);
     assert_eq!(
@@ -245,12 +259,14 @@ fn events_show_only_once_reached_and_a_stopped_open_run_ends() {
 fn presets_run_accurately_the_thesis_scheme_is_one_click_and_the_note_follows() {
     let mut w = widget("2");
     w.load_preset("fig2.2").expect("preset");
+    computed(&mut w);
     let s = state(&w);
     assert_eq!(text(&s, "values.method"), "accurate");
     assert!(text(&s, "note").contains("with the accurate method"));
     assert_eq!(text(&s, "presets.1.method"), "thesis");
     w.load_preset_with("fig2.2", "thesis")
         .expect("the companion");
+    computed(&mut w);
     let s = state(&w);
     assert!(text(&s, "note").contains("with the thesis's scheme"));
     assert_eq!(at(&s, "presets.1.pressed").as_bool(), Some(true));

@@ -105,6 +105,19 @@ function setText(node, text) {
   if (node && node.textContent !== text) node.textContent = text;
 }
 
+function setTitle(node, title) {
+  if (node && node.title !== title) node.title = title;
+}
+
+/** The progress bar of a figure being computed: hidden when nothing is. */
+function renderProgress(box, progress) {
+  if (!box) return;
+  box.hidden = progress === null;
+  if (progress === null) return;
+  box.querySelector("progress").value = progress.value;
+  setText(box.querySelector('[data-show="progress"]'), progress.text);
+}
+
 /** The preset buttons, rebuilt only when the chapter's list changes (never, in practice). */
 function renderPresets(root, state) {
   const box = root.querySelector(".presets");
@@ -152,8 +165,10 @@ export function render(root, widget, force = false) {
   setText(play, state.play);
   play.removeAttribute("aria-pressed"); // its label says what it does
   const scrub = root.querySelector('[data-action="scrub"]');
-  scrub.max = String(Math.max(1, state.rows - 1));
-  scrub.value = String(state.row);
+  scrub.max = String(state.scrubMax);
+  scrub.value = String(state.scrub);
+  setTitle(root.querySelector('[data-action="step"]'), state.stepTitle);
+  renderProgress(root.querySelector(".computing"), state.progress);
   scrub.setAttribute("aria-valuetext", `τ = ${state.tau.toFixed(3)}`);
   renderValues(root, state);
   if (state.drag) showError(root, state.drag.setting, state.drag.message, !state.drag.releasable);
@@ -208,7 +223,7 @@ export function wireControls(root, widget, onChange) {
       applyValue(root, widget, name, input.value);
       done();
     } else if (input.dataset.action === "scrub") {
-      widget.scrub_row(Number(input.value));
+      widget.scrub(Number(input.value) / Number(input.max)); // a place in time
       render(root, widget);
     } else if (input.dataset.log) {
       const shown = root.querySelector(`[data-value-of="${input.dataset.param}"]`);

@@ -201,7 +201,7 @@ function buildNav(list) {
 
 async function main() {
   window.addEventListener("error", (event) => reportFailure(event.error || event.message));
-  await init();
+  const wasm = await init();
   page = JSON.parse(page_description());
   buildNav(document.querySelector("nav .chapters"));
   const state = parseQuery(window.location.search, page);
@@ -236,6 +236,7 @@ async function main() {
     widget: (chapter) => widgets.get(chapter)?.widget ?? null,
     description: () => page,
     core_steps_per_second,
+    memoryBytes: () => wasm.memory.buffer.byteLength, // the wasm linear memory (only grows)
   };
   document.body.dataset.ready = "1"; // the end-to-end tests wait for this
 }

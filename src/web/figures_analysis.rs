@@ -20,7 +20,7 @@ use crate::params::Stiffness;
 use crate::trace::Column;
 use std::cell::RefCell;
 
-use super::recording::{history, recent_crossings, run_style, tag, upto};
+use super::recording::{history, recent_crossings, run_style, tag, uniform, upto};
 use super::selection::Pick;
 
 /// Zero crossings of mass 1 up to `tau`.
@@ -155,7 +155,9 @@ fn spectrum_of(run: &Run, tau: f64) -> Option<(Vec<f64>, Vec<f64>, f64)> {
     if x.len() < 16 {
         return None;
     }
-    let s = power_spectrum(x, run.params().dt * run.trace().stride() as f64);
+    // The rows are uneven in time with the adaptive method: on an even grid first.
+    let (spacing, even) = uniform(upto(run, tau, Column::Tau), x);
+    let s = power_spectrum(&even, spacing);
     let top = s.power.iter().copied().fold(0.0_f64, f64::max);
     let scale = if top > 0.0 { 1.0 / top } else { 1.0 };
     let power = s.power.iter().map(|p| p * scale).collect();

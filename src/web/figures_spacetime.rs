@@ -9,6 +9,7 @@ use crate::analysis::reference::reference_period;
 use crate::charts::{
     self, light_signals, reduce_xy, Figure, LightSignal, Marker, Series, SeriesStyle,
 };
+use crate::history::hermite;
 use crate::trace::Column;
 
 use super::recording::upto;
@@ -69,14 +70,39 @@ fn world_line(t: &[f64], x: &[f64]) -> Vec<(f64, f64)> {
         .collect()
 }
 
+/// The source's position at time `at` from its rows (times `t`, positions `x`, velocities
+/// `v`): cubic Hermite between the two rows around it, so the bold signal leaves the source
+/// where it was to fourth order even between the long, uneven rows of the adaptive method.
+fn source_at(t: &[f64], x: &[f64], v: &[f64], at: f64) -> Option<f64> {
+    let k = t.partition_point(|s| *s < at);
+    let (t0, t1) = (*t.get(k.checked_sub(1)?)?, *t.get(k)?);
+    if t1 <= t0 {
+        return None;
+    }
+    let (n0, n1) = ([x[k - 1], v[k - 1]], [x[k], v[k]]);
+    Some(hermite(n0, n1, t1 - t0, (at - t0) / (t1 - t0)).x)
+}
+
 /// The signals the test mass receives at the last of the rows `t` (it is at `x_test`, the
-/// source's retarded time is `r`): one, or none when it cannot be placed.
-fn received_now(t: &[f64], x_test: &[f64], r: &[f64], x_source: &[f64]) -> Vec<LightSignal> {
+/// source's retarded time is `r`, its rows `source` = positions and velocities): one, or none
+/// when it cannot be placed.
+fn received_now(
+    t: &[f64],
+    x_test: &[f64],
+    r: &[f64],
+    source: (&[f64], &[f64]),
+) -> Vec<LightSignal> {
     let last = t.len().saturating_sub(1);
     let every = last.max(1); // rows 0 and `last`
-    light_signals(t, x_test, r, x_source, every)
+    light_signals(t, x_test, r, source.0, every)
         .into_iter()
         .filter(|s| t.get(last) == Some(&s.test.1))
+        .map(|mut s| {
+            if let Some(x) = source_at(t, source.0, source.1, s.source.1) {
+                s.source.0 = x;
+            }
+            s
+        })
         .collect()
 }
 
@@ -108,8 +134,9 @@ pub fn spacetime(runs: &[Pick], tau: f64, recent: bool) -> Figure {
         &col(Column::R2)[from..],
     );
     let (s1, s2) = (&x1[from..], &x2[from..]);
-    let mut now = received_now(ts, s1, r1, s2);
-    now.extend(received_now(ts, s2, r2, s1));
+    let (v1, v2) = (&col(Column::V1)[from..], &col(Column::V2)[from..]);
+    let mut now = received_now(ts, s1, r1, (s2, v2));
+    now.extend(received_now(ts, s2, r2, (s1, v1)));
     let mut thin = Vec::new();
     if recent {
         let every = ((t.len() - start) / RECENT_SIGNALS).max(1);
@@ -150,24 +177,33 @@ mod tests {
     use crate::web::selection::all;
     use crate::web::settings::Settings;
 
-    fn delayed_run(steps: u64) -> Runner {
+    /// The time of the main run's last row at or before `tau`.
+    fn run_row_tau(r: &Runner, tau: f64) -> f64 {
+        let run = &r.runs()[0];
+        run.column(Column::Tau)[run.row_at(tau)]
+    }
+
+    /// Chapter 2's run (a = 0.05, adaptive) to time `tau`.
+    fn delayed_run(tau: f64) -> Runner {
         let mut r = Runner::new(Settings::new(Chapter::Delayed).runs(), 0).expect("runs");
-        r.advance_live(steps);
+        r.advance_live_until(tau, u64::MAX);
         r
     }
 
     #[test]
     fn the_whole_run_is_shown_and_its_world_lines_fill_the_x_range() {
-        let r = delayed_run(20_000); // τ = 100 at dt = 0.005, a = 0.05
+        let r = delayed_run(100.0); // a = 0.05
         let tau = r.view_tau();
         let fig = spacetime(&all(r.runs()), tau, false);
         let mass1 = &fig.series[0].points;
         let (lo_t, hi_t) = mass1
             .iter()
             .fold((f64::MAX, f64::MIN), |(a, b), p| (a.min(p.1), b.max(p.1)));
+        // Up to the last row at or before the cursor (live, a run may be a step ahead of it).
+        let last = run_row_tau(&r, tau);
         assert!(
-            lo_t == 0.0 && (hi_t - tau).abs() < 1e-9,
-            "from release to the cursor: {lo_t}..{hi_t}"
+            lo_t == 0.0 && hi_t == last && tau - last < 0.5,
+            "from release to the cursor: {lo_t}..{hi_t} ({tau})"
         );
         assert!(
             mass1.len() <= 4 * WORLD_ROWS as usize + 8,
@@ -193,7 +229,7 @@ mod tests {
 
     #[test]
     fn the_signals_at_the_cursor_leave_the_other_mass_at_its_retarded_time() {
-        let r = delayed_run(4_000);
+        let r = delayed_run(20.0);
         let run = &r.runs()[0];
         let tau = r.view_tau();
         let fig = spacetime(&all(r.runs()), tau, false);
@@ -208,12 +244,14 @@ mod tests {
             .filter(|s| !s.is_empty())
             .collect();
         assert_eq!(segments.len(), 2, "one to each mass");
-        let row = run.trace().len() - 1;
+        // The last row at or before the cursor (live, the run may be a step ahead of it).
+        let row = run.row_at(tau);
+        let at = run.column(Column::Tau)[row];
         let (x1, x2) = (run.column(Column::X1)[row], run.column(Column::X2)[row]);
         let (r1, r2) = (run.column(Column::R1)[row], run.column(Column::R2)[row]);
-        assert_eq!(segments[0][1], (x1, tau), "received by mass 1 now");
+        assert_eq!(segments[0][1], (x1, at), "received by mass 1 now");
         assert!((segments[0][0].1 - r1).abs() < 1e-12, "sent at r₁");
-        assert_eq!(segments[1][1], (x2, tau));
+        assert_eq!(segments[1][1], (x2, at));
         assert!((segments[1][0].1 - r2).abs() < 1e-12);
         for seg in &segments {
             // Light: the distance covered equals the time taken (c = 1).
@@ -238,7 +276,7 @@ mod tests {
 
     #[test]
     fn the_recent_view_shows_a_few_periods_in_pages() {
-        let r = delayed_run(20_000);
+        let r = delayed_run(100.0);
         let tau = r.view_tau();
         let fig = spacetime(&all(r.runs()), tau, true);
         let (lo, hi) = fig.y_range.expect("a window");

@@ -285,7 +285,7 @@ mod tests {
         let m = refused(Chapter::Delayed, "method", "rk9");
         assert_eq!(
             m,
-            "Method must be one of accurate, thesis; “rk9” is not one of them."
+            "Method must be one of accurate, rk4, thesis; “rk9” is not one of them."
         );
         let m = refused(Chapter::Delayed, "preset", "fig9");
         assert_eq!(

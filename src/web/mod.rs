@@ -17,6 +17,7 @@ pub mod figures;
 mod figures_analysis;
 mod figures_spacetime;
 mod figures_spring;
+pub mod frame_budget;
 pub mod json;
 pub mod messages;
 pub mod plot_figure;
@@ -60,6 +61,8 @@ mod widget;
 mod widget_choice;
 #[cfg(target_arch = "wasm32")]
 mod widget_drag;
+#[cfg(target_arch = "wasm32")]
+mod widget_frame;
 #[cfg(target_arch = "wasm32")]
 mod widget_plots;
 

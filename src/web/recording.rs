@@ -30,6 +30,33 @@ pub fn history(x: &[f64], y: &[f64]) -> (Vec<f64>, Vec<f64>) {
     reduce_xy(x, y, span, HISTORY_COLUMNS).into_iter().unzip()
 }
 
+/// Column `y` against times `t` (increasing) on an even grid of as many points over the same
+/// span, by linear interpolation: (the grid's spacing, the values). Rows already even (a
+/// fixed-step run) come back as they are, to rounding.
+pub fn uniform(t: &[f64], y: &[f64]) -> (f64, Vec<f64>) {
+    let n = t.len().min(y.len());
+    let (Some(&first), Some(&last)) = (t.first(), t.get(n.wrapping_sub(1))) else {
+        return (0.0, Vec::new());
+    };
+    if n < 2 || last <= first {
+        return (0.0, y[..n].to_vec());
+    }
+    let spacing = (last - first) / (n - 1) as f64;
+    let mut j = 0;
+    let values = (0..n)
+        .map(|k| {
+            let at = first + k as f64 * spacing;
+            while j + 2 < n && t[j + 1] <= at {
+                j += 1;
+            }
+            let span = t[j + 1] - t[j];
+            let f = if span > 0.0 { (at - t[j]) / span } else { 0.0 };
+            y[j] + f.clamp(0.0, 1.0) * (y[j + 1] - y[j])
+        })
+        .collect();
+    (spacing, values)
+}
+
 /// The rows of `run` in the view's window up to its cursor: a column's slice.
 pub fn span<'a>(run: &'a Run, view: &View, column: Column) -> &'a [f64] {
     let end = run.row_at(view.tau) + 1;
@@ -81,6 +108,22 @@ pub fn recent_crossings(run: &Run, end: usize) -> Vec<f64> {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn uniform_puts_uneven_rows_on_an_even_grid() {
+        // y = 3t - 1 sampled unevenly: linear interpolation is exact on a line.
+        let t = [0.0, 0.1, 0.5, 0.6, 2.0];
+        let y: Vec<f64> = t.iter().map(|t| 3.0 * t - 1.0).collect();
+        let (spacing, even) = uniform(&t, &y);
+        assert_eq!(spacing, 0.5);
+        for (k, v) in even.iter().enumerate() {
+            let want = 3.0 * (k as f64 * 0.5) - 1.0;
+            assert!((v - want).abs() < 1e-12, "{k}: {v} against {want}");
+        }
+        let (s, same) = uniform(&[0.0, 1.0, 2.0], &[5.0, 6.0, 8.0]);
+        assert_eq!((s, same), (1.0, vec![5.0, 6.0, 8.0]));
+        assert_eq!(uniform(&[], &[]), (0.0, vec![]));
+    }
 
     #[test]
     fn history_keeps_the_extremes_of_a_long_column() {

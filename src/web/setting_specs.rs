@@ -139,7 +139,13 @@ pub const SETTINGS: &[SettingSpec] = &[
         )
     },
     SettingSpec {
-        input: Input::Choice(&[("accurate", "accurate"), ("thesis", "thesis's scheme")]),
+        // "accurate" is each model's best method: the adaptive one for the delayed and
+        // combined models (web::settings::page_method); fixed-step RK4 beside it.
+        input: Input::Choice(&[
+            ("accurate", "accurate"),
+            ("rk4", "fixed-step RK4"),
+            ("thesis", "thesis's scheme"),
+        ]),
         ..number("method", "Method", NO_LIMITS.0, NO_LIMITS.1)
     },
     SettingSpec {

@@ -6,8 +6,9 @@
 
 use crate::error::SpringsError;
 use crate::experiment::{Experiment, RunSpec};
-use crate::number::parse_decimal;
+use crate::number::{compact, parse_decimal};
 use crate::params::{Method, Model, Params, Stiffness};
+use crate::steppers::adaptive_retarded::TWO_MASS_TOLERANCE;
 
 use super::chapter::{other_stiffness, Chapter};
 use super::setting_specs::{max_run_steps, setting_names, MAX_SPEED, MIN_SPEED, SETTINGS};
@@ -134,8 +135,24 @@ impl Settings {
     /// What the reader should know about the loaded preset, run with the current method
     /// (parameters, note, erratum), or "".
     pub fn preset_note(&self) -> String {
-        self.preset
-            .map_or(String::new(), |p| p.reader_note(self.params.method))
+        let Some(preset) = self.preset else {
+            return String::new();
+        };
+        let mut note = preset.reader_note(self.params.method);
+        let adaptive = |r: &RunSpec| r.params.method == Method::Adaptive;
+        if self.params.method == Method::Accurate && self.runs().iter().any(adaptive) {
+            let end = compact(self.steps as f64 * self.params.dt);
+            let tol = compact(self.params.tol.unwrap_or(TWO_MASS_TOLERANCE));
+            note.push_str(&format!(
+                " Here the accurate method of the delayed and combined models is the adaptive \
+                 one (error-controlled steps, tolerance {tol}): the steps above give the run's \
+                 length, τ = {end}, and dτ its first step."
+            ));
+            if self.chapter.fields().contains(&"method") {
+                note.push_str(" Fixed-step RK4 is in the method menu.");
+            }
+        }
+        note
     }
 
     /// The current text of one named value, as a control shows it.
@@ -179,8 +196,18 @@ impl Settings {
             .collect()
     }
 
-    /// The simulations this widget runs now.
+    /// The simulations this widget runs now, each with the method it is run with
+    /// ([`page_method`]).
     pub fn runs(&self) -> Vec<RunSpec> {
+        let mut specs = self.specs();
+        for spec in &mut specs {
+            spec.params.method = page_method(&spec.params);
+        }
+        specs
+    }
+
+    /// The simulations with the method as set.
+    fn specs(&self) -> Vec<RunSpec> {
         let with = |model: Model, a: f64, label: String, comparison: bool| RunSpec {
             params: Params {
                 model,
@@ -274,6 +301,18 @@ impl Settings {
                 }
             })
             .collect()
+    }
+}
+
+/// The method the page runs `params` with: "accurate" is the adaptive method (error-controlled
+/// Dormand–Prince 5(4), dt its first step) for the delayed and combined models, whose fixed
+/// step stops being accurate once the amplitude has grown (issue 12); fixed-step RK4 stays in
+/// the method menu. Every other choice is taken as it is.
+pub fn page_method(params: &Params) -> Method {
+    if params.method == Method::Accurate && params.model.is_retarded() {
+        Method::Adaptive
+    } else {
+        params.method
     }
 }
 

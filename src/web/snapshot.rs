@@ -15,7 +15,7 @@ use super::display_units::UnitSystem;
 use super::event_list::listed;
 use super::json::{array, boolean, number, object, text};
 use super::readout::{readout_table, Readout, ReadoutTable};
-use super::runner::Runner;
+use super::runner::{uneven, Runner};
 use super::settings::Settings;
 
 /// What pressing the play button does, which is also its label.
@@ -109,6 +109,19 @@ pub struct Snapshot {
     pub row: usize,
     /// Rows recorded.
     pub rows: usize,
+    /// The cursor's time as a fraction of the recording (0 at the release, 1 at its head):
+    /// the scrub slider's place, in time, whatever the steps.
+    pub position: f64,
+    /// What the Step button does now.
+    pub step_title: &'static str,
+    /// How far the figure being computed has got (0..1), while it is.
+    pub computing: Option<f64>,
+    /// What is being computed, in words ("figure 3.2", "the run").
+    pub computing_what: String,
+    /// The time the figure being computed runs to.
+    pub computing_end: f64,
+    /// Where its computation was cut short, if it took too long.
+    pub cut: Option<f64>,
     /// Every setting of the chapter and its text (presets excepted).
     pub values: Vec<(&'static str, String)>,
     /// The playback speed in words ("2 τ per second").
@@ -129,6 +142,26 @@ pub struct Snapshot {
     pub units_si: bool,
     /// A release being set by hand (its value is in `values`), if any.
     pub drag: Option<DragNote>,
+}
+
+/// The scrub slider's range: its value is the cursor's time in this many parts of the
+/// recording (fine enough for a pixel of any slider).
+pub const SCRUB_TICKS: u32 = 10_000;
+
+/// The scrub slider's value at `position` (0..1) of the recording.
+pub fn scrub_value(position: f64) -> u32 {
+    (position.clamp(0.0, 1.0) * f64::from(SCRUB_TICKS)).round() as u32
+}
+
+/// What the Step button does: live, one step of the main run (uneven with the adaptive method),
+/// else one recorded row.
+fn step_title(runner: &Runner) -> &'static str {
+    match runner.runs().first() {
+        Some(run) if uneven(run) => {
+            "One accepted step of the adaptive method: its length varies (Right arrow)"
+        }
+        _ => "One physics step of dτ (Right arrow)",
+    }
 }
 
 fn css(theme: &Theme, colour: usize) -> String {
@@ -181,6 +214,15 @@ impl Snapshot {
             tau: 0.0,
             row: 0,
             rows: 1,
+            position: 0.0,
+            step_title: step_title(runner),
+            computing: None,
+            computing_what: settings.preset.map_or("the run".to_string(), |p| {
+                p.figure_number()
+                    .map_or(format!("“{}”", p.title), |n| format!("figure {n}"))
+            }),
+            computing_end: settings.steps as f64 * settings.params.dt,
+            cut: None,
             values: chapter_settings(settings.chapter)
                 .into_iter()
                 .filter(|&n| n != "preset")
@@ -227,6 +269,9 @@ impl Snapshot {
         self.ended = runner.ended();
         self.tau = runner.view_tau();
         (self.row, self.rows) = runner.cursor_row();
+        self.position = runner.position();
+        self.computing = runner.computing().then(|| runner.progress());
+        self.cut = runner.cut_at();
     }
 
     /// What pressing the play button does now.
@@ -276,6 +321,10 @@ impl Snapshot {
             ("tau", number(self.tau)),
             ("row", self.row.to_string()),
             ("rows", self.rows.to_string()),
+            ("scrub", scrub_value(self.position).to_string()),
+            ("scrubMax", SCRUB_TICKS.to_string()),
+            ("stepTitle", text(self.step_title)),
+            ("progress", self.progress_json()),
             ("values", object(&values)),
             ("speedText", text(&self.speed_text)),
             ("preset", text(self.preset)),
@@ -298,6 +347,34 @@ impl Snapshot {
             slot.1 = value;
         }
         self.drag = Some(note);
+    }
+
+    /// The progress bar: null when nothing is being computed, else its value and what it
+    /// says ("Computing figure 3.2: τ = 12 of 30 ...").
+    fn progress_json(&self) -> String {
+        if let Some(at) = self.cut {
+            let words = format!(
+                "The page stopped computing {} at τ = {} of {}: a run past light speed is slow \
+                 to compute with the adaptive method. Fixed-step RK4 (the method menu) runs it \
+                 to the end.",
+                self.computing_what,
+                at.floor(),
+                compact(self.computing_end)
+            );
+            let value = number(at / self.computing_end.max(1e-300));
+            return object(&[("value", value), ("text", text(&words))]);
+        }
+        let Some(p) = self.computing else {
+            return "null".to_string();
+        };
+        let words = format!(
+            "Computing {}: τ = {} of {} ({} %). Everything stays usable meanwhile.",
+            self.computing_what,
+            (p * self.computing_end).floor(),
+            compact(self.computing_end),
+            (p * 100.0).floor()
+        );
+        object(&[("value", number(p)), ("text", text(&words))])
     }
 
     fn readouts_json(&self) -> String {

@@ -12,10 +12,11 @@ use crate::error::SpringsError;
 
 use super::chapter::{Chapter, PlotKind};
 use super::display_units::UnitSystem;
+use super::frame_budget::{Budget, COMPUTE_MS, DRAW_MS};
 use super::layout_bar::{layout_bar, show_layout};
 use super::messages::field_message;
 use super::plot_figure::PanelAsk;
-use super::plots::{PlotView, Stale};
+use super::plots::PlotView;
 use super::runner::Runner;
 use super::scene::Scene;
 use super::selection::{Layout, Selection};
@@ -23,12 +24,7 @@ use super::settings::Settings;
 use super::snapshot::{PlayAction, Snapshot};
 use super::view_choice::choose_plots;
 use super::widget_drag::Held;
-
-/// Readouts and events refresh at most this often while playing (ms); the cursor, every frame.
-const READOUT_MS: f64 = 150.0;
-/// Each plot of the whole recording refreshes at most this often while playing (ms), and at
-/// most one of them per frame, so their analyses never pile up on one frame.
-const HISTORY_MS: f64 = 500.0;
+use super::widget_frame::{budget_left, page_clock, PageBudget};
 
 fn js_error(e: SpringsError) -> JsValue {
     js_sys::Error::new(&e.to_string()).into()
@@ -51,9 +47,11 @@ pub struct Widget {
     pub(super) layout_bar: Element,
     /// Something changed that the canvases do not show yet.
     pub(super) dirty: bool,
-    last_readout_ms: f64,
+    pub(super) last_readout_ms: f64,
+    /// Time spent computing the current figure (ms), against its limit.
+    pub(super) computed_ms: f64,
     /// The state the page draws its controls from, its JSON and how often it has changed.
-    snapshot: Snapshot,
+    pub(super) snapshot: Snapshot,
     json: String,
     version: u32,
     /// A release being set by hand on the scene (`widget_drag.rs`).
@@ -101,6 +99,7 @@ impl Widget {
             layout_bar,
             dirty: true,
             last_readout_ms: f64::NEG_INFINITY,
+            computed_ms: 0.0,
             snapshot,
             json: String::new(),
             version: 0,
@@ -111,73 +110,23 @@ impl Widget {
     }
 
     /// One animation frame at `now_ms` (requestAnimationFrame's timestamp): advances the model
-    /// to the clock if playing, then redraws what changed.
+    /// to the clock if playing (and computes a slice of a figure being computed), then
+    /// redraws what changed, each within its share of the frame (web::frame_budget).
     pub fn frame(&mut self, now_ms: f64) -> Result<(), JsValue> {
-        let moved = self.runner.frame(now_ms, self.settings.speed);
+        let moved = self.work();
+        let moved =
+            self.runner
+                .frame_within(now_ms, self.settings.speed, &mut budget_left(COMPUTE_MS))
+                || moved;
+        let mut budget: PageBudget = Budget::new(page_clock, DRAW_MS);
         let resized = self.scene.fit() | self.plots.iter_mut().fold(false, |r, p| p.fit() | r);
         if !(moved || resized || self.dirty) {
-            // Only what the reader did on a plot (crosshair, zoom): redraw those plots.
-            let view = self.runner.view();
-            for plot in self.plots.iter_mut().filter(|p| p.stale() != Stale::No) {
-                plot.refresh(
-                    self.runner.runs(),
-                    &view,
-                    &self.selection,
-                    now_ms,
-                    &self.theme,
-                )?;
-            }
-            return Ok(());
+            return self.redraw_stale(now_ms, &mut budget);
         }
-        // Paused, or something changed: draw everything now. Playing: every plot of the
-        // present, and the stalest plot of the whole recording if it is due.
-        let all = self.dirty || resized || !self.runner.playing();
-        let stalest = self
-            .plots
-            .iter()
-            .enumerate()
-            .filter(|(_, p)| p.is_history() && now_ms - p.drawn_ms() >= HISTORY_MS)
-            .min_by(|a, b| a.1.drawn_ms().total_cmp(&b.1.drawn_ms()))
-            .map(|(i, _)| i);
-        let view = self.runner.view();
-        self.scene.draw(
-            self.runner.runs(),
-            self.runner.shapes(),
-            view.tau,
-            &self.theme,
-            &self.units,
-        )?;
-        for (i, plot) in self.plots.iter_mut().enumerate() {
-            if all || !plot.is_history() || stalest == Some(i) {
-                plot.draw(
-                    self.runner.runs(),
-                    &view,
-                    &self.selection,
-                    now_ms,
-                    &self.theme,
-                )?;
-            } else {
-                plot.refresh(
-                    self.runner.runs(),
-                    &view,
-                    &self.selection,
-                    now_ms,
-                    &self.theme,
-                )?;
-            }
-        }
-        if all || now_ms - self.last_readout_ms >= READOUT_MS {
-            self.last_readout_ms = now_ms;
-            self.refresh();
-        } else {
-            self.snapshot.follow(&self.runner);
-            self.publish();
-        }
-        self.dirty = false;
-        Ok(())
+        self.draw_frame(now_ms, resized, &mut budget)
     }
 
-    /// Whether the model is playing.
+    /// Whether the model is playing.    /// Whether the model is playing.
     pub fn playing(&self) -> bool {
         self.runner.playing()
     }
@@ -232,16 +181,10 @@ impl Widget {
         Ok(())
     }
 
-    /// Moves the cursor to `fraction` (0..1) of the recorded run.
+    /// Moves the cursor to `fraction` (0..1) of the recorded run, in time (the scrub slider).
     pub fn scrub(&mut self, fraction: f64) {
         self.runner.set_playing(false);
         self.runner.scrub(fraction);
-        self.changed();
-    }
-
-    /// Moves the cursor to recorded row `row` (the scrub slider's value), paused.
-    pub fn scrub_row(&mut self, row: u32) {
-        self.runner.scrub_row(row as usize);
         self.changed();
     }
 
@@ -341,6 +284,20 @@ impl Widget {
         self.runner.runs().len()
     }
 
+    /// How many of the runs have stopped (an error: a runaway, a cap), for tests.
+    pub fn stopped_runs(&self) -> usize {
+        self.runner
+            .runs()
+            .iter()
+            .filter(|r| r.stopped().is_some())
+            .count()
+    }
+
+    /// Whether a figure is still being computed (a slice each frame).
+    pub fn computing(&self) -> bool {
+        self.runner.computing()
+    }
+
     /// Steps recorded by the main run (the head of the recording).
     pub fn head_steps(&self) -> f64 {
         self.runner.runs().first().map_or(0.0, |r| r.steps() as f64)
@@ -389,6 +346,14 @@ impl Widget {
             .to_string()
     }
 
+    /// For benchmarks and tests: advances every open-ended run to time `tau` at once (at most
+    /// the page's longest run in steps).
+    pub fn advance_to(&mut self, tau: f64) {
+        self.runner
+            .advance_live_until(tau, super::setting_specs::max_run_steps());
+        self.changed();
+    }
+
     /// For benchmarks and tests: advances every open-ended run by `steps` steps at once.
     pub fn advance(&mut self, steps: u32) {
         self.runner.advance_live(u64::from(steps));
@@ -429,7 +394,10 @@ impl Widget {
 
     /// Replaces the runs with fresh ones for `settings`; on error nothing changes.
     fn restart(&mut self, settings: Settings) -> Result<(), SpringsError> {
-        let mut runner = Runner::new(settings.runs(), settings.steps)?;
+        // A figure is computed a slice at a time: the first now (a short one is done at
+        // once), the rest in the frames that follow, while the reader carries on.
+        let mut runner = Runner::started(settings.runs(), settings.steps)?;
+        runner.compute(&mut budget_left(COMPUTE_MS));
         if self.runner.playing() && settings.steps > 0 {
             runner.scrub(0.0); // while playing, a new figure plays from its start
         }
@@ -445,6 +413,7 @@ impl Widget {
             let _ = show_layout(&self.layout_bar, &self.selection);
         }
         self.runner = runner;
+        self.computed_ms = 0.0;
         self.settings = settings;
         for plot in &mut self.plots {
             plot.reset();
@@ -461,7 +430,7 @@ impl Widget {
     }
 
     /// Takes the whole snapshot again.
-    fn refresh(&mut self) {
+    pub(super) fn refresh(&mut self) {
         self.snapshot = Snapshot::take(&self.settings, &self.runner, &self.theme, &self.units);
         if let Some(held) = &self.held {
             let (value, note) = held.note();
@@ -471,7 +440,7 @@ impl Widget {
     }
 
     /// Writes the snapshot's JSON; a new text is a new version.
-    fn publish(&mut self) {
+    pub(super) fn publish(&mut self) {
         let json = self.snapshot.to_json();
         if json != self.json {
             self.json = json;

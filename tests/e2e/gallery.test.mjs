@@ -8,7 +8,7 @@
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
 import { mkdir, writeFile } from 'node:fs/promises';
-import { startSite, waitReady, SCREENSHOTS } from './harness.mjs';
+import { startSite, waitReady, waitComputed, SCREENSHOTS } from './harness.mjs';
 
 const GALLERY = `${SCREENSHOTS}/gallery`;
 const SCREENS = [
@@ -77,6 +77,7 @@ async function show(page, state) {
     if (preset) w.scrub(1); // a preset's run is computed whole: the cursor at its end
     else w.advance(steps);
   }, [state.chapter, state.preset, OPEN_STEPS]);
+  if (state.preset) await waitComputed(page, state.chapter);
   // Two animation frames: the widget draws everything on the first one after a change.
   await page.evaluate(() => new Promise((ok) => requestAnimationFrame(() => requestAnimationFrame(ok))));
 }

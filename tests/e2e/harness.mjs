@@ -64,6 +64,11 @@ export async function waitReady(page, timeout = 20000) {
   await page.waitForSelector('body[data-ready]', { timeout });
 }
 
+/** Waits until chapter `id`'s widget has computed its figure (a slice a frame, issue 12). */
+export async function waitComputed(page, id, timeout = 60000) {
+  await page.waitForFunction((c) => !window.relativisticSprings.widget(c).computing(), id, { timeout, polling: 'raf' });
+}
+
 /**
  * For every visible canvas, whether its pixels are more than one colour.
  * Returns [{id, width, height, drawn}].

@@ -7,7 +7,7 @@
 // `data-labels`), which is what these read.
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
-import { startSite, openPage, waitReady } from './harness.mjs';
+import { startSite, openPage, waitReady, waitComputed } from './harness.mjs';
 
 let site;
 before(async () => { site = await startSite(); });
@@ -24,8 +24,9 @@ async function open(query, id, kind) {
   await page.evaluate((id) => {
     const w = window.relativisticSprings.widget(id);
     w.set_playing(false);
-    w.scrub(1); // a preset's run is computed whole: show it to its end
+    w.scrub(1); // a preset's run, once computed, is shown whole: show it to its end
   }, id);
+  await waitComputed(page, id);
   await page.waitForSelector(`${plot(id, kind)} canvas.axes[data-x-range]`);
   return { page, problems, context };
 }
@@ -205,7 +206,7 @@ test('a click on a time plot moves the playback cursor there, and so do the keys
 test('the spacetime diagram shows the whole run up to the cursor, or its last periods', async () => {
   const { page, problems, context } = await open('?chapter=2', '2', 'spacetime');
   // τ = 40, before the a = 0.05 run passes light speed (near τ = 48.5) and runs away.
-  await page.evaluate(() => window.relativisticSprings.widget('2').advance(8000));
+  await page.evaluate(() => window.relativisticSprings.widget('2').advance_to(40));
   await page.waitForFunction((s) => Number(document.querySelector(s).dataset.yRange.split(',')[1]) >= 40,
     `${plot('2', 'spacetime')} canvas.axes`);
   const y = await range(page, '2', 'spacetime', 'y');

@@ -2,7 +2,7 @@
 // (each preset button, the thesis's-scheme companions too): after the run ends the play button
 // says Play or Replay and carries no aria-pressed, and the scrub thumb is at the end; a preset
 // scrubbed to tau = 0 shows no event; Reset shows tau = 0 with the thumb at 0; Step moves the
-// thumb; the CSV menu has one entry per run shown and each downloads its own run. Plus events
+// cursor one recorded row and the thumb to its time (the slider is in time: steps are uneven); the CSV menu has one entry per run shown and each downloads its own run. Plus events
 // as buttons that move the cursor, and "−0.05" typed with the Unicode minus.
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
@@ -109,6 +109,7 @@ for (const { id, presets } of chapters) {
       assert.equal(ended.pressed, null, `${what}: no aria-pressed on a button whose label changes`);
       const end = await thumb(page, id);
       assert.equal(end.value, end.max, `${what}: the thumb is at the end of the run`);
+      const headTau = (await snapshot(page, id)).tau;
       await checkCsvMenu(page, id, what);
 
       await scrubTo(page, id, 0);
@@ -123,7 +124,10 @@ for (const { id, presets } of chapters) {
       assert.equal((await thumb(page, id)).value, 0, `${what}: Reset puts the thumb at 0`);
       assert.equal(reset.label, 'Play', `${what}: Reset pauses`);
       await page.click(`${W(id)} [data-action="step"]`);
-      assert.equal((await thumb(page, id)).value, 1, `${what}: Step moves the thumb one row`);
+      const stepped = await snapshot(page, id);
+      assert.ok(stepped.row === 1 && stepped.tau > 0, `${what}: Step moves the cursor one recorded row on, to τ = ${stepped.tau}`);
+      const stepThumb = await thumb(page, id);
+      assert.equal(stepThumb.value, Math.round((stepped.tau / headTau) * stepThumb.max), `${what}: the thumb is at the cursor's time`);
       await page.click(`${W(id)} [data-action="back"]`);
       assert.equal((await thumb(page, id)).value, 0, `${what}: Step back moves it back`);
     }

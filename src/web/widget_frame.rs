@@ -1,0 +1,138 @@
+//! A widget's animation frame, after its work: what is redrawn and when. Each frame first
+//! computes a slice of a figure being computed and steps the live runs (`Widget::frame`), then
+//! draws within its share of the frame (web::frame_budget): the scene and the plots of the
+//! present every frame; the plots of the whole recording (analyses, long series) one at a time
+//! when the budget is spent, the others on the frames that follow.
+
+use wasm_bindgen::prelude::*;
+
+use super::frame_budget::{Budget, COMPUTE_MS};
+use super::plots::Stale;
+use super::widget::Widget;
+
+/// Readouts and events refresh at most this often while playing (ms); the cursor, every frame.
+pub(super) const READOUT_MS: f64 = 150.0;
+/// Each plot of the whole recording refreshes at most this often while playing (ms), and at
+/// most one of them per frame, so their analyses never pile up on one frame.
+const HISTORY_MS: f64 = 500.0;
+
+/// The most time (ms of slices) one figure may be computed for: beyond it the figure stops
+/// where it has got and says so. A run past light speed under the adaptive method can be
+/// slow (its retarded times are searched for over a long lookback): figure 2.2's run (c).
+pub(super) const FIGURE_WORK_MS: f64 = 6000.0;
+
+/// The page's clock in ms (`performance.now()`; 0 without one, when every budget lasts until
+/// its work is done).
+pub(super) fn page_clock() -> f64 {
+    web_sys::window()
+        .and_then(|w| w.performance())
+        .map_or(0.0, |p| p.now())
+}
+
+/// A budget on the page's clock.
+pub(super) type PageBudget = Budget<fn() -> f64>;
+
+/// "Is there time left?" for `ms` from now, as the runner asks it between slices.
+pub(super) fn budget_left(ms: f64) -> impl FnMut() -> bool {
+    let mut budget: PageBudget = Budget::new(page_clock, ms);
+    move || budget.left()
+}
+
+impl Widget {
+    /// A slice of the figure being computed, if one is; true if it computed anything (once it
+    /// is done, the whole figure is due).
+    pub(super) fn work(&mut self) -> bool {
+        if !self.runner.computing() {
+            return false;
+        }
+        let start = page_clock();
+        let computed = self.runner.compute(&mut budget_left(COMPUTE_MS));
+        self.computed_ms += page_clock() - start;
+        if self.computed_ms > FIGURE_WORK_MS {
+            self.runner.cut();
+        }
+        if !self.runner.computing() {
+            self.dirty = true;
+        }
+        computed
+    }
+
+    /// Nothing moved: redraws only what the reader did on a plot (crosshair, zoom) or plots a
+    /// busy frame left for later, one at least, more while the frame has time.
+    pub(super) fn redraw_stale(
+        &mut self,
+        now_ms: f64,
+        budget: &mut PageBudget,
+    ) -> Result<(), JsValue> {
+        let view = self.runner.view();
+        let mut first = true;
+        for plot in self.plots.iter_mut().filter(|p| p.stale() != Stale::No) {
+            if !(first || budget.left()) {
+                break;
+            }
+            first = false;
+            plot.refresh(
+                self.runner.runs(),
+                &view,
+                &self.selection,
+                now_ms,
+                &self.theme,
+            )?;
+        }
+        Ok(())
+    }
+
+    /// Paused, or something changed: draws everything, except that plots of the whole
+    /// recording (the costly ones: analyses, long series) after the first wait for the next
+    /// frames once the budget is spent. Playing or computing: every plot of the present, and
+    /// the stalest plot of the whole recording if it is due.
+    pub(super) fn draw_frame(
+        &mut self,
+        now_ms: f64,
+        resized: bool,
+        budget: &mut PageBudget,
+    ) -> Result<(), JsValue> {
+        let busy = self.runner.playing() || self.runner.computing();
+        let all = self.dirty || resized || !busy;
+        let stalest = self
+            .plots
+            .iter()
+            .enumerate()
+            .filter(|(_, p)| p.is_history() && now_ms - p.drawn_ms() >= HISTORY_MS)
+            .min_by(|a, b| a.1.drawn_ms().total_cmp(&b.1.drawn_ms()))
+            .map(|(i, _)| i);
+        let view = self.runner.view();
+        self.scene.draw(
+            self.runner.runs(),
+            self.runner.shapes(),
+            view.tau,
+            &self.theme,
+            &self.units,
+        )?;
+        let mut history_drawn = false;
+        for (i, plot) in self.plots.iter_mut().enumerate() {
+            let history = plot.is_history();
+            let due = all || stalest == Some(i) || plot.stale() == Stale::Full;
+            if history && due && history_drawn && !budget.left() {
+                plot.mark(Stale::Full);
+                continue;
+            }
+            history_drawn |= history && due;
+            let runs = self.runner.runs();
+            if due || !history {
+                plot.draw(runs, &view, &self.selection, now_ms, &self.theme)?;
+            } else {
+                plot.refresh(runs, &view, &self.selection, now_ms, &self.theme)?;
+            }
+        }
+        if all || now_ms - self.last_readout_ms >= READOUT_MS {
+            self.last_readout_ms = now_ms;
+            self.refresh();
+        } else {
+            self.snapshot.follow(&self.runner);
+            self.publish();
+        }
+        self.dirty = false;
+        Ok(())
+    }
+}
