@@ -6,7 +6,7 @@
 use relativistic_springs::experiment::{table, Chapter, Experiment};
 use relativistic_springs::params::{Method, Stiffness, MIN_DT};
 use relativistic_springs::web::setting_specs::{setting_names, Input, MIN_SPEED, SETTINGS};
-use relativistic_springs::web::settings::Settings;
+use relativistic_springs::web::settings::{page_method, Settings};
 
 /// Issue 8, point 1: the page offers no preset of its own making. Each one is an entry of
 /// the table, and what the page's settings build from it has the entry's releases, step,
@@ -26,7 +26,9 @@ fn every_preset_the_page_offers_comes_from_the_table_and_reproduces_it() {
             assert_eq!(page.chapter, chapter);
             let mut s = Settings::new(chapter);
             s.set("preset", entry.id).expect("loads");
-            assert_eq!(s.preset_note(), entry.reader_note(page.method));
+            // The entry's note, and after it what the page's "accurate" means where it is the
+            // adaptive method (issue 12).
+            assert!(s.preset_note().starts_with(&entry.reader_note(page.method)));
             let runs = s.runs();
             assert!(runs.len() >= entry.releases.len(), "{}", entry.id);
             for (run, release) in runs.iter().zip(entry.releases) {
@@ -37,10 +39,11 @@ fn every_preset_the_page_offers_comes_from_the_table_and_reproduces_it() {
                     (release.model, release.stiffness, release.a),
                     "{what}"
                 );
-                assert_eq!((p.dt, p.method), (entry.dt, page.method), "{what}");
                 // The release as the table's entry makes it: at rest, or kicked (chapter 4),
-                // on the entry's spring (its rest length, the chain's beads).
+                // on the entry's spring (its rest length, the chain's beads), run with the
+                // page's method for it.
                 let want = entry.params(release, page.method);
+                assert_eq!((p.dt, p.method), (entry.dt, page_method(&want)), "{what}");
                 assert_eq!((p.x2, p.v1, p.v2), (want.x2, want.v1, want.v2), "{what}");
                 assert_eq!((p.length, p.beads), (want.length, want.beads), "{what}");
                 assert_eq!(run.label, Experiment::label(release), "{what}");

@@ -40,6 +40,8 @@ mod bench;
 #[cfg(target_arch = "wasm32")]
 mod layout_bar;
 #[cfg(target_arch = "wasm32")]
+mod page_clock;
+#[cfg(target_arch = "wasm32")]
 mod panic;
 #[cfg(target_arch = "wasm32")]
 mod plot_panel;

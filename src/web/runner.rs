@@ -133,7 +133,6 @@ impl Runner {
         Ok(Runner {
             runs,
             shapes,
-            shapes,
             length,
             end: length as f64 * dt,
             view: None,

@@ -15,6 +15,7 @@ use super::display_units::UnitSystem;
 use super::frame_budget::{Budget, COMPUTE_MS, DRAW_MS};
 use super::layout_bar::{layout_bar, show_layout};
 use super::messages::field_message;
+use super::page_clock::{budget_left, page_clock, PageBudget};
 use super::plot_figure::PanelAsk;
 use super::plots::PlotView;
 use super::runner::Runner;
@@ -24,7 +25,6 @@ use super::settings::Settings;
 use super::snapshot::{PlayAction, Snapshot};
 use super::view_choice::choose_plots;
 use super::widget_drag::Held;
-use super::widget_frame::{budget_left, page_clock, PageBudget};
 
 fn js_error(e: SpringsError) -> JsValue {
     js_sys::Error::new(&e.to_string()).into()

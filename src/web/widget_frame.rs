@@ -6,7 +6,8 @@
 
 use wasm_bindgen::prelude::*;
 
-use super::frame_budget::{Budget, COMPUTE_MS};
+use super::frame_budget::COMPUTE_MS;
+use super::page_clock::{budget_left, page_clock, PageBudget};
 use super::plots::Stale;
 use super::widget::Widget;
 
@@ -19,24 +20,7 @@ const HISTORY_MS: f64 = 500.0;
 /// The most time (ms of slices) one figure may be computed for: beyond it the figure stops
 /// where it has got and says so. A run past light speed under the adaptive method can be
 /// slow (its retarded times are searched for over a long lookback): figure 2.2's run (c).
-pub(super) const FIGURE_WORK_MS: f64 = 6000.0;
-
-/// The page's clock in ms (`performance.now()`; 0 without one, when every budget lasts until
-/// its work is done).
-pub(super) fn page_clock() -> f64 {
-    web_sys::window()
-        .and_then(|w| w.performance())
-        .map_or(0.0, |p| p.now())
-}
-
-/// A budget on the page's clock.
-pub(super) type PageBudget = Budget<fn() -> f64>;
-
-/// "Is there time left?" for `ms` from now, as the runner asks it between slices.
-pub(super) fn budget_left(ms: f64) -> impl FnMut() -> bool {
-    let mut budget: PageBudget = Budget::new(page_clock, ms);
-    move || budget.left()
-}
+const FIGURE_WORK_MS: f64 = 6000.0;
 
 impl Widget {
     /// A slice of the figure being computed, if one is; true if it computed anything (once it
