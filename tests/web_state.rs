@@ -162,8 +162,11 @@ fn step_step_back_and_frame_move_the_thumb() {
     assert!(row > 1.0, "{row}");
     w.step_back();
     assert_eq!(num(&state(&w), "row"), row - 1.0);
-    w.scrub_row(100);
-    assert_eq!(num(&state(&w), "row"), 100.0);
+    // The scrub slider is a place in time (uneven steps): half way is half the run's time.
+    w.scrub(0.5);
+    let s = state(&w);
+    assert_eq!(num(&s, "scrub"), num(&s, "scrubMax") / 2.0);
+    assert!((w.tau() - 15.0).abs() < 0.1, "{}", w.tau());
 }
 
 #[wasm_bindgen_test]
