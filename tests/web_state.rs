@@ -13,6 +13,11 @@ wasm_bindgen_test_configure!(run_in_browser);
 /// Frames at one instant until the loaded figure is computed (a slice a frame, as on the page;
 /// the clock owes no time, so playback does not move).
 fn computed(w: &mut Widget) {
+    // Figure 2.2 to tau = 50, just past run (c)'s light speed (48.5): the adaptive method is
+    // slow beyond it, and these tests need the figure, not its erratic end.
+    if w.preset() == "fig2.2" {
+        w.set_param("steps", "10000").expect("steps");
+    }
     while w.computing() {
         w.frame(1000.0).expect("frame");
     }
