@@ -98,7 +98,11 @@ fn every_chapter_builds_and_draws_its_scene_and_plots() {
         widget.frame(0.0).expect("first frame");
         assert_eq!(readout(&state(&widget), 0, "tau"), "0.000");
         widget.advance(400); // enough recorded for every plot (a spectrum needs 16 rows)
-        widget.frame(16.0).expect("a frame");
+                             // A frame draws the plots of the whole recording one after another within its budget:
+                             // a few frames draw them all.
+        for k in 1..=8 {
+            widget.frame(16.0 * f64::from(k)).expect("a frame");
+        }
         let all = canvases(&root);
         assert_eq!(
             all.len(),
@@ -187,10 +191,10 @@ fn presets_load_the_thesis_figures() {
         (widget.param("dt"), widget.param("steps")),
         ("0.005".into(), "35000".into())
     );
-    assert_eq!(
-        widget.head_steps(),
-        35_000.0,
-        "a figure is computed in one go"
+    assert!(
+        widget.tau() >= 175.0 && !widget.computing(),
+        "the figure is computed to its time, 35 000 steps of 0.005: {}",
+        widget.tau()
     );
     assert!(widget.note().contains("swap"));
     assert!(widget.load_preset("fig9").is_err());
