@@ -38,6 +38,8 @@ pub mod view_choice;
 #[cfg(target_arch = "wasm32")]
 mod bench;
 #[cfg(target_arch = "wasm32")]
+mod drag_held;
+#[cfg(target_arch = "wasm32")]
 mod layout_bar;
 #[cfg(target_arch = "wasm32")]
 mod page_clock;

@@ -12,6 +12,7 @@ use crate::error::SpringsError;
 
 use super::chapter::{Chapter, PlotKind};
 use super::display_units::UnitSystem;
+use super::drag_held::Held;
 use super::frame_budget::{Budget, COMPUTE_MS, DRAW_MS};
 use super::layout_bar::{layout_bar, show_layout};
 use super::messages::field_message;
@@ -24,7 +25,6 @@ use super::selection::{Layout, Selection};
 use super::settings::Settings;
 use super::snapshot::{PlayAction, Snapshot};
 use super::view_choice::choose_plots;
-use super::widget_drag::Held;
 
 fn js_error(e: SpringsError) -> JsValue {
     js_sys::Error::new(&e.to_string()).into()

@@ -8,36 +8,13 @@
 use wasm_bindgen::prelude::*;
 
 use super::drag::{grab_radius, hit, offered, Drag, Handle, Preview};
+use super::drag_held::Held;
 use super::json::{array, object, text};
 use super::messages::field_message;
 use super::setting_specs::setting;
 use super::settings::{format_number, Settings};
-use super::snapshot::DragNote;
 use super::track::drawn_positions;
 use super::widget::Widget;
-
-/// A drag in progress and what it has reached.
-pub struct Held {
-    drag: Drag,
-    /// The settings the value reached gives, or the core's reason why that release is refused.
-    trial: Result<Settings, String>,
-    /// What the page says beside the field ("" for nothing).
-    message: String,
-    /// Where the main lane's masses are drawn for the value reached.
-    drawn: [f64; 2],
-}
-
-impl Held {
-    /// The value reached as a field shows it, and the note for the snapshot.
-    pub fn note(&self) -> (String, DragNote) {
-        let note = DragNote {
-            setting: self.drag.handle.setting(),
-            message: self.message.clone(),
-            releasable: self.trial.is_ok(),
-        };
-        (format_number(self.drag.value), note)
-    }
-}
 
 /// A handle's setting as `settings` have it now (mass 2's release is -a when not set).
 fn current(settings: &Settings, handle: Handle) -> f64 {
