@@ -8,6 +8,7 @@ use super::figure::Figure;
 use super::labels::LabelKind;
 use super::range::AxisRange;
 use super::sketch::Sketch;
+use super::text::text_width;
 use super::theme::Theme;
 
 /// The dashes of the straight line from `a` to `b` (device px): `dash` on, `space` off.
@@ -56,8 +57,12 @@ pub(crate) fn sketch_reference_lines(
     for (vx, label) in fig.vlines.iter().filter(|(v, _)| inside(*v, x)) {
         let (top, bottom) = (to_px(*vx, y.1), to_px(*vx, y.0));
         line(bottom, top, sketch);
-        // Labels of lines in the right part of the plot go to their left, to stay inside it.
-        let left_of = *vx > x.0 + 0.6 * (x.1 - x.0);
+        // A label goes right of its line where it fits before the plot's right edge (its width
+        // estimated generously, as for the legend), else left of it, to stay inside the plot.
+        let width = text_width(label, theme.px(theme.tick_px));
+        let room_right = f64::from(to_px(x.1, y.1).0 - top.0) - off;
+        let room_left = f64::from(top.0 - to_px(x.0, y.1).0) - off;
+        let left_of = width > room_right && room_left > room_right;
         let (dx, h) = if left_of {
             (-off, HPos::Right)
         } else {
