@@ -66,7 +66,7 @@ test('a preset in a link is restored, and a link to another chapter keeps its ow
 });
 
 test('unknown and invalid parameters are ignored with a visible note saying which and why', async () => {
-  const url = `${site.origin}/?chapter=2&a=abc&dt=0&colour=red&method=rk4&stiffness=plain&a=0.02`;
+  const url = `${site.origin}/?chapter=2&a=abc&dt=0&colour=red&method=leapfrog&stiffness=plain&a=0.02`;
   const { page, problems, context } = await openPage(site.browser, url);
   await waitReady(page);
   const note = `${W('2')} .url-note`;
@@ -77,7 +77,7 @@ test('unknown and invalid parameters are ignored with a visible note saying whic
   assert.equal(about('a'), 'Amplitude a must be a number from −20 to 20; “abc” is not a number.', items.join('\n'));
   assert.equal(about('dt'), 'Time step dτ must be a number from 0.00001 to 0.1, not 0.', items.join('\n'));
   assert.match(about('colour') ?? '', /not a setting of this chapter/);
-  assert.match(about('method') ?? '', /rk4.*offers accurate, thesis/);
+  assert.match(about('method') ?? '', /leapfrog.*offers accurate, rk4, thesis/);
   assert.match(about('stiffness') ?? '', /not a setting of this chapter/, 'chapter 2 has no stiffness control');
   assert.ok(items.some((t) => t.includes('more than once')), 'the repeated a is reported');
   assert.equal(items.length, 6, items.join('\n'));
