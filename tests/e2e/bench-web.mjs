@@ -35,6 +35,9 @@ try {
     const w = window.relativisticSprings.widget(chapter);
     w.set_playing(false);
     if (preset) w.load_preset(preset);
+    // The recorded workload is 10^6 fixed RK4 steps, as before "accurate" became adaptive (10^6
+    // adaptive steps of the growing chapter 3 run would take it to tau ~ 1e31).
+    else w.set_param('method', 'rk4');
     const start = performance.now();
     for (let done = 0; done < recorded; done += 50_000) w.advance(50_000);
     const advanceMs = performance.now() - start;
