@@ -50,9 +50,30 @@ pub fn scientific(value: f64, decimals: usize) -> String {
     }
 }
 
+/// The superscript digits 0 to 9.
+const DIGITS: [char; 10] = ['⁰', '¹', '²', '³', '⁴', '⁵', '⁶', '⁷', '⁸', '⁹'];
+
+/// The power [`superscript`] wrote ("⁻⁵" → −5); `None` for anything else.
+pub fn parse_superscript(text: &str) -> Option<i32> {
+    let (negative, digits) = match text.strip_prefix('⁻') {
+        Some(rest) => (true, rest),
+        None => (false, text),
+    };
+    let plain: String = digits
+        .chars()
+        .map(|c| {
+            DIGITS
+                .iter()
+                .position(|&d| d == c)
+                .map(|i| char::from(b'0' + i as u8))
+        })
+        .collect::<Option<String>>()?;
+    let n: i32 = plain.parse().ok()?;
+    Some(if negative { -n } else { n })
+}
+
 /// `n` in Unicode superscript digits, with the superscript minus: −5 → "⁻⁵".
 pub fn superscript(n: i32) -> String {
-    const DIGITS: [char; 10] = ['⁰', '¹', '²', '³', '⁴', '⁵', '⁶', '⁷', '⁸', '⁹'];
     let digits = n.unsigned_abs().to_string();
     let sign = (n < 0).then_some('⁻');
     sign.into_iter()
@@ -107,6 +128,16 @@ mod tests {
         assert_eq!(fixed(-5.0, 2), "−0.05");
         assert_eq!(fixed(120.0, 0), "120");
         assert_eq!(fixed(-15.0, 1), "−1.5");
+    }
+
+    #[test]
+    fn superscripts_read_back() {
+        for n in [-308, -5, 0, 7, 12, 310] {
+            assert_eq!(parse_superscript(&superscript(n)), Some(n));
+        }
+        for bad in ["", "⁻", "5", "¹x", "⁻⁻¹"] {
+            assert_eq!(parse_superscript(bad), None, "{bad}");
+        }
     }
 
     #[test]

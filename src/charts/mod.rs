@@ -87,7 +87,7 @@ pub use builders::{
     position_velocity, spectrum, speed_fraction, Curve, Points,
 };
 pub use crosshair::{crosshair_values, value_at, CrosshairValue};
-pub use decimal::{scientific, superscript, MINUS};
+pub use decimal::{parse_superscript, scientific, superscript, MINUS};
 pub use error::ChartError;
 pub use figure::{Figure, Marker, Series, SeriesStyle};
 pub use labels::{labels_json, LabelBox, LabelKind};

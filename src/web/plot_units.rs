@@ -94,20 +94,8 @@ fn read_number(text: &str) -> Option<f64> {
     let Some((mantissa, power)) = text.split_once("×10") else {
         return crate::number::parse_decimal(text).ok();
     };
-    let digits: String = power
-        .chars()
-        .map(|c| match c {
-            '⁻' => Some('-'),
-            '⁰' => Some('0'),
-            '¹' => Some('1'),
-            '²' => Some('2'),
-            '³' => Some('3'),
-            c @ '⁴'..='⁹' => char::from_digit(c as u32 - '⁴' as u32 + 4, 10),
-            _ => None,
-        })
-        .collect::<Option<String>>()?;
     let m = crate::number::parse_decimal(mantissa).ok()?;
-    Some(m * 10f64.powi(digits.parse().ok()?))
+    Some(m * 10f64.powi(crate::charts::parse_superscript(power)?))
 }
 
 #[cfg(test)]
