@@ -20,13 +20,17 @@ fn chapter_four_runs_model_r_and_the_chain_on_one_spring() {
     let mut s = Settings::new(Chapter::SpringBody);
     s.set("L", "0.3").expect("L");
     s.set("N", "32").expect("N");
-    s.set("method", "adaptive").expect("model R's method");
+    // "accurate" runs model R adaptively, as every delayed model on the page; the menu's
+    // other choice is fixed-step RK4.
+    let accurate = Settings::new(Chapter::SpringBody).runs();
+    assert_eq!(accurate[0].params.method, Method::Adaptive);
+    s.set("method", "rk4").expect("model R's method");
     let runs = s.runs();
     let (r, c) = (&runs[0].params, &runs[1].params);
     assert_eq!((r.model, c.model), (Model::Delayed, Model::Chain));
     assert_eq!((r.length, c.length, r.a, c.a), (0.3, 0.3, 0.01, 0.01));
     assert_eq!((r.beads, c.beads), (None, Some(32)));
-    assert_eq!((r.method, c.method), (Method::Adaptive, Method::Accurate));
+    assert_eq!((r.method, c.method), (Method::Rk4, Method::Accurate));
     assert_eq!(
         (s.get("L"), s.get("N")),
         ("0.3".to_string(), "32".to_string())

@@ -110,12 +110,13 @@ impl Chapter {
 
     /// The values a menu offers in this chapter where they differ from the setting's own
     /// list: chapter 4's method is model R's (the chain always runs velocity Verlet), and the
-    /// thesis's schemes know no rest length.
+    /// thesis's schemes know no rest length. "accurate" runs model R adaptively, as it runs
+    /// every delayed model on the page (`web::settings::page_method`).
     pub fn choices(self, name: &str) -> Option<&'static [(&'static str, &'static str)]> {
         match (self, name) {
             (Chapter::SpringBody, "method") => Some(&[
-                ("accurate", "accurate (model R: RK4)"),
-                ("adaptive", "adaptive (model R: Dormand–Prince)"),
+                ("accurate", "accurate (model R: adaptive Dormand–Prince)"),
+                ("rk4", "fixed-step RK4 (model R)"),
             ]),
             _ => None,
         }
