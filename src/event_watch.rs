@@ -8,8 +8,7 @@ use crate::error::SpringsError;
 use crate::events::{Event, EventKind, LookbackCause};
 use crate::history::hermite_zero;
 use crate::params::Params;
-use crate::steppers::dense_step::Crossing;
-use crate::steppers::Watch;
+use crate::watch::{Crossing, Watch};
 
 /// Most events kept; later ones are only counted.
 pub const MAX_EVENTS: usize = 10_000;
@@ -19,7 +18,6 @@ pub const MAX_EVENTS: usize = 10_000;
 pub struct EventWatch {
     events: Vec<Event>,
     dropped: u64,
-    max_speed: f64,
     prev: Watch,
     /// Two masses whose news travels: watch the retarded times.
     retarded: bool,
@@ -60,7 +58,6 @@ impl EventWatch {
         EventWatch {
             events: Vec::new(),
             dropped: 0,
-            max_speed: first.v1.abs().max(first.v2.abs()),
             prev: first,
             retarded: params.model.is_retarded(),
             two_masses: params.is_two_mass(),
@@ -89,11 +86,14 @@ impl EventWatch {
 
     /// Largest |v| of any mass seen so far.
     pub fn max_speed(&self) -> f64 {
-        self.max_speed
+        self.top_speed[0].max(self.top_speed[1])
     }
 
     /// Looks at the state after a step (and, for the chain, its fastest bead if that one is at
-    /// light speed or faster), with the crossings the engine located inside the step.
+    /// light speed or faster), with the crossings the engine located inside the step. Called
+    /// after every step: the common case (nothing happened) is a few comparisons, and whatever
+    /// records an event is out of line.
+    #[cfg_attr(not(target_arch = "wasm32"), inline(always))]
     pub fn observe(&mut self, now: Watch, fast_bead: Option<(usize, f64)>, located: &[Crossing]) {
         let times = (self.prev.tau, now.tau);
         self.observe_mass(0, (self.prev.v1, now.v1), times, located);
@@ -107,19 +107,28 @@ impl EventWatch {
         if self.retarded {
             self.watch_lookbacks(now);
         }
-        if let (Some((bead, speed)), false) = (fast_bead, self.bead_was_fast) {
+        if fast_bead.is_some() != self.bead_was_fast {
+            self.bead_changed(times.1, fast_bead);
+        }
+        self.prev = now;
+    }
+
+    /// The chain's fastest bead reached light speed (an event) or fell back below it.
+    #[cold]
+    fn bead_changed(&mut self, tau: f64, fast_bead: Option<(usize, f64)>) {
+        if let Some((bead, speed)) = fast_bead {
             self.record(Event {
-                tau: times.1,
+                tau,
                 mass: None,
                 kind: EventKind::BeadLightSpeed { bead, speed },
             });
         }
         self.bead_was_fast = fast_bead.is_some();
-        self.prev = now;
     }
 
     /// Mass i's speed across the step: light speed passed (at the engine's located time if it
     /// has one), its turning points.
+    #[cfg_attr(not(target_arch = "wasm32"), inline(always))]
     fn observe_mass(
         &mut self,
         i: usize,
@@ -127,23 +136,42 @@ impl EventWatch {
         (t0, t1): (f64, f64),
         located: &[Crossing],
     ) {
-        let (s0, s1) = (v0.abs(), v1.abs());
-        self.max_speed = self.max_speed.max(s1);
-        if s0 < 1.0 && s1 >= 1.0 {
-            let mass = i as u8 + 1;
-            let when = located
-                .iter()
-                .find_map(|c| match *c {
-                    Crossing::LightSpeed { tau, mass: m } if m == mass => Some(tau),
-                    _ => None,
-                })
-                .unwrap_or(t0 + (t1 - t0) * (1.0 - s0) / (s1 - s0));
-            self.light_speed(i, when, s1);
+        let s1 = v1.abs();
+        self.top_speed[i] = self.top_speed[i].max(s1);
+        if s1 >= 1.0 && v0.abs() < 1.0 {
+            self.passed_light_speed(i, (v0.abs(), s1), (t0, t1), located);
         }
-        self.watch_turning(i, (v0, v1), (t0, t1));
+        // A turning point (the velocity changed sign during the step) of a fixed-step run.
+        if v0 * v1 < 0.0 && !self.coarse_reported && t1 > t0 {
+            if let Some(dt) = self.fixed_step {
+                self.watch_turning(i, (v0, v1), (t0, t1), dt);
+            }
+        }
+    }
+
+    /// Mass i passed light speed during the step: at the engine's located time if it has one,
+    /// else where the speed's chord across the step reaches 1.
+    #[cold]
+    fn passed_light_speed(
+        &mut self,
+        i: usize,
+        (s0, s1): (f64, f64),
+        (t0, t1): (f64, f64),
+        located: &[Crossing],
+    ) {
+        let mass = i as u8 + 1;
+        let when = located
+            .iter()
+            .find_map(|c| match *c {
+                Crossing::LightSpeed { tau, mass: m } if m == mass => Some(tau),
+                _ => None,
+            })
+            .unwrap_or(t0 + (t1 - t0) * (1.0 - s0) / (s1 - s0));
+        self.light_speed(i, when, s1);
     }
 
     /// Once per mass: the engine located 1 - |v| falling below 1e-15.
+    #[cold]
     fn near_light_speed(&mut self, located: &[Crossing]) {
         for c in located {
             if let Crossing::NearLightSpeed { tau, mass } = *c {
@@ -161,14 +189,10 @@ impl EventWatch {
         }
     }
 
-    /// A fixed-step run at a turning point of mass i (its velocity changed sign during the
-    /// step): the turning lasts about |v|max / |dv/dtau|, dv/dtau taken across the step.
-    fn watch_turning(&mut self, i: usize, (v0, v1): (f64, f64), (t0, t1): (f64, f64)) {
-        self.top_speed[i] = self.top_speed[i].max(v1.abs());
-        let Some(dt) = self.fixed_step else { return };
-        if self.coarse_reported || v0 * v1 >= 0.0 || t1 <= t0 {
-            return;
-        }
+    /// A fixed-step run at a turning point of mass i: the turning lasts about
+    /// |v|max / |dv/dtau|, dv/dtau taken across the step; under 10 dt the step is too coarse.
+    #[cold]
+    fn watch_turning(&mut self, i: usize, (v0, v1): (f64, f64), (t0, t1): (f64, f64), dt: f64) {
         let rate = (v1 - v0).abs() / (t1 - t0);
         let turning_time = self.top_speed[i] / rate;
         if turning_time < 10.0 * dt {

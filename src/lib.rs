@@ -29,9 +29,11 @@ pub mod resample;
 pub mod retarded;
 pub mod sample;
 pub mod simulation;
+pub mod step_log;
 pub mod steppers;
 pub mod swings;
 pub mod trace;
+pub mod watch;
 
 pub use error::SpringsError;
 pub use events::{Event, EventKind};

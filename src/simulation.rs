@@ -3,44 +3,21 @@
 
 use crate::engines::build_engine;
 use crate::error::SpringsError;
-use crate::event_watch::EventWatch;
 use crate::event_watch::Stepping;
 use crate::events::Event;
 use crate::models::chain::EnergySplit;
-use crate::params::{Method, Model, Params, MAX_STEPS};
+use crate::params::{Method, Params, MAX_STEPS};
 use crate::sample::Sample;
+use crate::step_log::StepLog;
 use crate::steppers::work::Work;
-use crate::steppers::{Engine, Watch};
+use crate::steppers::Engine;
 use crate::swings::SwingLog;
 
 /// A run in progress: owns the engine and what happened so far.
 pub struct Simulation {
     params: Params,
     engine: Box<dyn Engine>,
-    steps: u64,
-    watch: EventWatch,
-    peak_history_points: usize,
-    swings: SwingLog,
-    asks: Asks,
-}
-
-/// Which of the engine's optional answers a run reads after each step (the others are the
-/// trait's defaults for this engine: no beads, no located crossings, no history).
-#[derive(Debug, Clone, Copy)]
-struct Asks {
-    beads: bool,
-    crossings: bool,
-    history: bool,
-}
-
-/// The displacement the swing log follows, and its rate: mass 1's for one mass, half the
-/// extension for two (see [`crate::swings`]).
-fn swing(params: &Params, w: &Watch) -> (f64, f64) {
-    if params.is_two_mass() {
-        (0.5 * (w.x1 - w.x2), 0.5 * (w.v1 - w.v2))
-    } else {
-        (w.x1, w.v1)
-    }
+    log: StepLog,
 }
 
 impl Simulation {
@@ -53,23 +30,11 @@ impl Simulation {
             thesis_rounding: method == Method::Thesis,
             fixed_step: (method != Method::Adaptive).then_some(params.dt),
         };
-        let first = engine.watch();
-        let watch = EventWatch::new(first, params, stepping);
-        let mut swings = SwingLog::new();
-        let (d, rate) = swing(params, &first);
-        swings.observe(first.tau, d, rate);
+        let log = StepLog::new(engine.watch(), params, stepping, engine.history_points());
         Ok(Simulation {
             params: params.clone(),
-            steps: 0,
-            watch,
-            peak_history_points: engine.history_points(),
-            swings,
             engine,
-            asks: Asks {
-                beads: params.model == Model::Chain,
-                crossings: method == Method::Adaptive && params.is_two_mass(),
-                history: params.is_two_mass(),
-            },
+            log,
         })
     }
 
@@ -81,48 +46,27 @@ impl Simulation {
     /// Advances one step. An error stops the run: it is also recorded as an event (the state
     /// ran away, the history or the step count reached its cap).
     pub fn step(&mut self) -> Result<(), SpringsError> {
-        let result = if self.steps >= MAX_STEPS {
-            Err(SpringsError::TooManySteps {
-                requested: self.steps + 1,
+        if self.log.steps() >= MAX_STEPS {
+            let e = SpringsError::TooManySteps {
+                requested: self.log.steps() + 1,
                 max: MAX_STEPS,
-            })
-        } else {
-            self.engine.step()
-        };
-        if let Err(e) = result {
-            self.watch.stopped(&e, self.engine.tau());
+            };
+            self.log.stopped(&e, self.engine.tau());
             return Err(e);
         }
-        self.steps += 1;
-        let e = &self.engine;
-        let now = e.watch();
-        // Each dynamic call costs a few nanoseconds of a one-mass step that takes about 15:
-        // ask only the engines that can answer something other than the default.
-        let asks = self.asks;
-        let fast_bead = if asks.beads { e.fast_bead() } else { None };
-        let located = if asks.crossings { e.crossings() } else { &[] };
-        self.watch.observe(now, fast_bead, located);
-        if asks.history {
-            self.peak_history_points = self.peak_history_points.max(e.history_points());
-        }
-        let (d, rate) = swing(&self.params, &now);
-        self.swings.observe(now.tau, d, rate);
-        Ok(())
+        self.engine.advance_logged(1, &mut self.log)
     }
 
     /// Advances `steps` fixed steps (refused up front if the run would pass [`MAX_STEPS`]).
     pub fn advance(&mut self, steps: u64) -> Result<(), SpringsError> {
-        let total = self.steps.saturating_add(steps);
+        let total = self.log.steps().saturating_add(steps);
         if total > MAX_STEPS {
             return Err(SpringsError::TooManySteps {
                 requested: total,
                 max: MAX_STEPS,
             });
         }
-        for _ in 0..steps {
-            self.step()?;
-        }
-        Ok(())
+        self.engine.advance_logged(steps, &mut self.log)
     }
 
     /// Current time, as the engine keeps it.
@@ -132,7 +76,7 @@ impl Simulation {
 
     /// Steps taken so far.
     pub fn steps(&self) -> u64 {
-        self.steps
+        self.log.steps()
     }
 
     /// The current state, all columns.
@@ -142,22 +86,22 @@ impl Simulation {
 
     /// The events so far, in order (at most [`crate::event_watch::MAX_EVENTS`]).
     pub fn events(&self) -> &[Event] {
-        self.watch.events()
+        self.log.events().events()
     }
 
     /// Events not kept because [`crate::event_watch::MAX_EVENTS`] were already stored.
     pub fn events_dropped(&self) -> u64 {
-        self.watch.dropped()
+        self.log.events().dropped()
     }
 
     /// The swings so far, seen at every step (zero crossings and turning points).
     pub fn swings(&self) -> &SwingLog {
-        &self.swings
+        self.log.swings()
     }
 
     /// Largest |v| of any mass seen so far (a fraction of c).
     pub fn max_speed(&self) -> f64 {
-        self.watch.max_speed()
+        self.log.events().max_speed()
     }
 
     /// History points stored for the retarded times (0 for one-mass models): bounded by the
@@ -192,7 +136,7 @@ impl Simulation {
     /// peak of history points and the bytes the history holds.
     pub fn work(&self) -> Work {
         Work {
-            peak_history_points: self.peak_history_points,
+            peak_history_points: self.log.peak_history_points(),
             ..self.engine.work()
         }
     }
@@ -203,46 +147,6 @@ mod tests {
     use super::*;
     use crate::events::EventKind;
     use crate::params::{Model, Stiffness};
-
-    /// The answers a run does not ask for (see `Asks`) are the trait's defaults at every step,
-    /// for every model and method, at releases that reach light speed, lookback jumps and (for
-    /// the chain) fast beads: skipping them loses nothing.
-    #[test]
-    fn unasked_engine_answers_are_the_defaults() {
-        for &model in Model::ALL {
-            for &method in Method::ALL {
-                let (a, beads, length) = match model {
-                    Model::Chain => (0.9, Some(4), 0.5),
-                    _ => (0.9, None, 0.0),
-                };
-                let p = Params {
-                    model,
-                    method,
-                    a,
-                    dt: 0.01,
-                    beads,
-                    length,
-                    ..Params::default()
-                };
-                let Ok(mut sim) = Simulation::new(&p) else {
-                    continue;
-                };
-                for _ in 0..2000 {
-                    if sim.step().is_err() {
-                        break;
-                    }
-                    let (e, asks) = (&sim.engine, sim.asks);
-                    let label = format!("{model:?} {method:?} at tau = {}", e.tau());
-                    assert!(asks.beads || e.fast_bead().is_none(), "{label}: fast bead");
-                    assert!(
-                        asks.crossings || e.crossings().is_empty(),
-                        "{label}: crossings"
-                    );
-                    assert!(asks.history || e.history_points() == 0, "{label}: history");
-                }
-            }
-        }
-    }
 
     fn run(params: Params, steps: u64) -> Simulation {
         let mut sim = Simulation::new(&params).expect("valid params");

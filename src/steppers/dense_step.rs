@@ -4,30 +4,12 @@
 use super::bracket::first_sign_change;
 use super::dp5::{dense_coefficients, quartic};
 use crate::models::TwoMass;
+pub use crate::watch::Crossing;
 
 /// Below this 1 - |v| a speed is reported as one double precision can hardly tell from light
 /// speed: 1 - v is then resolved only to a few ulps (1.1e-16 each), so a further rise of the
 /// momentum no longer shows in v.
 pub const NEAR_LIGHT_DEFICIT: f64 = 1e-15;
-
-/// Something located inside an adaptive step.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub enum Crossing {
-    /// |v| of `mass` (1 or 2) reached 1 at `tau`.
-    LightSpeed {
-        /// When.
-        tau: f64,
-        /// Which mass.
-        mass: u8,
-    },
-    /// 1 - |v| of `mass` fell below [`NEAR_LIGHT_DEFICIT`] at `tau`.
-    NearLightSpeed {
-        /// When.
-        tau: f64,
-        /// Which mass.
-        mass: u8,
-    },
-}
 
 /// The quartic extension of one step of (x1, p1, x2, p2) over [t0, t0 + h].
 #[derive(Debug, Clone, Copy, PartialEq)]

@@ -38,6 +38,8 @@ use crate::error::SpringsError;
 use crate::models::chain::EnergySplit;
 use crate::models::OneMass;
 use crate::sample::Sample;
+use crate::step_log::StepLog;
+pub use crate::watch::Watch;
 use dense_step::Crossing;
 use work::Work;
 
@@ -45,25 +47,6 @@ use work::Work;
 pub trait OneMassStepper<M: OneMass> {
     /// One step of size h (an adaptive scheme may take internal sub-steps).
     fn step(&mut self, model: &M, y: &mut [f64; 3], h: f64);
-}
-
-/// The few values the simulation watches after every step (speeds, positions, retarded times).
-#[derive(Debug, Clone, Copy, Default, PartialEq)]
-pub struct Watch {
-    /// Time at this state.
-    pub tau: f64,
-    /// Position of mass 1.
-    pub x1: f64,
-    /// Velocity of mass 1.
-    pub v1: f64,
-    /// Position of mass 2 (the wall, 0, for one-mass models).
-    pub x2: f64,
-    /// Velocity of mass 2.
-    pub v2: f64,
-    /// Retarded time of mass 1 (tau for one-mass models).
-    pub r1: f64,
-    /// Retarded time of mass 2 (tau for one-mass models).
-    pub r2: f64,
 }
 
 impl Watch {
@@ -136,5 +119,26 @@ pub trait Engine {
             accepted: self.steps(),
             ..Work::default()
         }
+    }
+    /// Takes `steps` steps, handing the state after each to `log`; the first error stops it
+    /// (and is logged). A provided method, so each engine has its own copy in which `step`,
+    /// `watch` and the optional answers are direct calls the compiler can inline (their
+    /// defaults fold away): one dynamic call per batch instead of several per step, which a
+    /// one-mass step of about 15 ns notices (BENCHMARKS.md).
+    fn advance_logged(&mut self, steps: u64, log: &mut StepLog) -> Result<(), SpringsError> {
+        for _ in 0..steps {
+            if let Err(e) = self.step() {
+                log.stopped(&e, self.tau());
+                return Err(e);
+            }
+            let located = self.crossings();
+            log.after_step(
+                self.watch(),
+                self.fast_bead(),
+                located,
+                self.history_points(),
+            );
+        }
+        Ok(())
     }
 }
