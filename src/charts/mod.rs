@@ -96,7 +96,9 @@ pub use log_scale::{log_ticks, to_log_y, whole_decades, LOG_DECADES};
 pub use outliers::{
     bounds_without, exits, mark_clipped, outlier_run, run_extents, CLIPPED_NOTE, OUTLIER_RATIO,
 };
-pub use range::{data_bounds, nice_bounds, nice_step, AxisRange, GrowingRange, LiveRanges};
+pub use range::{
+    data_bounds, nice_bounds, nice_step, paged_window, AxisRange, GrowingRange, LiveRanges,
+};
 pub use reduce::{reduce_to_columns, reduce_xy, ColumnReducer};
 pub use render::{draw, draw_axes, draw_series, to_svg, to_svg_with, Frame};
 pub use spacetime::{light_signals, spacetime, LightSignal};

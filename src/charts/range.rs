@@ -140,6 +140,22 @@ pub(crate) fn resolve_ranges(
     })
 }
 
+/// The smallest width of a paged window, as a fraction of the time it is at: far above
+/// [`RESOLVABLE`], so that the window's ends stay apart and its axis can be labelled however
+/// late a run gets (an adaptive run that grows for 10^6 steps reaches tau ~ 1e31, where a
+/// window of a few periods is below one ulp of tau and would have no width at all).
+pub const MIN_PAGE_FRACTION: f64 = 1e-9;
+
+/// The window at time `tau` of pages `width` wide that move on by half a page (a reader's
+/// view of an open-ended run: its axis changes every half page, not every frame). Never
+/// before 0; never narrower than [`MIN_PAGE_FRACTION`] of `tau`.
+pub fn paged_window(tau: f64, width: f64) -> (f64, f64) {
+    let width = width.max(tau.abs() * MIN_PAGE_FRACTION);
+    let half = width / 2.0;
+    let lo = (((tau / half).floor() - 1.0) * half).max(0.0);
+    (lo, lo + width)
+}
+
 /// A range that only grows, and then by a margin and to nice bounds, so that steadily growing
 /// data (a time axis, a growing amplitude) changes it only a logarithmic number of times.
 #[derive(Debug, Clone, PartialEq)]
@@ -264,6 +280,22 @@ mod tests {
         );
         let (x, _) = resolve_ranges(&fig(vec![(0.0, 1.0), (10.0, 1.0)]), (1, 1)).unwrap();
         assert_eq!(x, (0.0, 10.5));
+    }
+
+    #[test]
+    fn paged_windows_move_by_half_a_page_and_keep_a_labelable_width_late_in_a_run() {
+        assert_eq!(paged_window(0.0, 10.0), (0.0, 10.0));
+        assert_eq!(paged_window(9.0, 10.0), (0.0, 10.0));
+        assert_eq!(paged_window(12.0, 10.0), (5.0, 15.0));
+        // Late in a run a few periods are below one ulp of tau: the window widens to a
+        // fraction of tau, still holds the cursor, and an axis can be fitted to it.
+        for tau in [1e15, 1e31, 1e300] {
+            let (lo, hi) = paged_window(tau, 50.0);
+            assert!(lo < hi && lo <= tau && tau <= hi, "{tau}: [{lo}, {hi}]");
+            assert!(hi - lo > 100.0 * RESOLVABLE * hi, "{tau}: [{lo}, {hi}]");
+            let f = fig(vec![(tau, 1.0)]).with_x_range(lo, hi);
+            assert_eq!(resolve_ranges(&f, (100, 100)).unwrap().0, (lo, hi));
+        }
     }
 
     #[test]

@@ -50,14 +50,6 @@ fn half_width(v: f64) -> f64 {
         .unwrap_or(scale(10.0)) // not reached: the steps end at ten times the decade
 }
 
-/// The window of the recent view at cursor `tau`: `width` of time in pages that move on by
-/// half a page.
-fn recent_window(tau: f64, width: f64) -> (f64, f64) {
-    let half = width / 2.0;
-    let lo = (((tau / half).floor() - 1.0) * half).max(0.0);
-    (lo, lo + width)
-}
-
 /// World line `x` over time `t` reduced along time, as (x, τ) points.
 fn world_line(t: &[f64], x: &[f64]) -> Vec<(f64, f64)> {
     let span = match (t.first(), t.last()) {
@@ -117,7 +109,7 @@ pub fn spacetime(runs: &[Pick], tau: f64, recent: bool) -> Figure {
     let params = run.params();
     let period = reference_period(params, params.a.abs()).0;
     let window = (RECENT_PERIODS * period).max(1e-6);
-    let range = recent.then(|| recent_window(tau, window));
+    let range = recent.then(|| charts::paged_window(tau, window));
     let start = range.map_or(0, |(lo, _)| t.partition_point(|&s| s < lo));
     let extent = x1[start..]
         .iter()

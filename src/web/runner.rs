@@ -496,13 +496,8 @@ impl Runner {
         } else {
             50.0
         };
-        let half = width / 2.0;
-        let from = (((tau / half).floor() - 1.0) * half).max(0.0);
-        View {
-            tau,
-            from,
-            to: from + width,
-        }
+        let (from, to) = crate::charts::paged_window(tau, width);
+        View { tau, from, to }
     }
 
     /// Advances every open run to time `tau` at the head at once (benchmarks, tests), at most
