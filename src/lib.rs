@@ -25,6 +25,7 @@ pub mod models;
 pub mod number;
 pub mod order;
 pub mod params;
+pub mod quantity;
 pub mod resample;
 pub mod retarded;
 pub mod sample;

@@ -1,5 +1,5 @@
 //! Names defined once (issue 8, point 5): the chapters, the settings with their limits, the
-//! readouts and the plot kinds are defined in Rust and reach the page as one description
+//! readouts, the plot kinds and the graph's quantities are defined in Rust and reach the page as one description
 //! (`web::description::page_description`); `index.html` and `www/*.js` hold no second list
 //! of them. (The browser test `tests/e2e/settings.test.mjs` checks that every control the
 //! built page offers is a setting the core takes.)
@@ -61,6 +61,11 @@ fn the_description_is_json_naming_every_chapter_setting_readout_and_plot() {
         let plots: Vec<String> = c.plots().iter().map(|k| k.name().to_string()).collect();
         assert_eq!(names(&json["plots"], "name"), plots, "{c:?}");
         assert_eq!(json["title"], c.title());
+        let quantities: Vec<String> = relativistic_springs::web::xy_choice::offered(*c)
+            .iter()
+            .map(|q| q.name().to_string())
+            .collect();
+        assert_eq!(names(&json["quantities"], "name"), quantities, "{c:?}");
     }
     assert!(d["maxValueChars"].as_u64().is_some_and(|n| n > 0));
 }
@@ -113,6 +118,12 @@ fn the_page_scripts_name_no_chapter_setting_readout_or_plot() {
             .iter()
             .flat_map(|c| c.plots().iter().map(|k| k.name().to_string())),
     );
+    // The graph's quantities: the CSV's column names and the three read off them.
+    names.extend(Chapter::ALL.iter().flat_map(|&c| {
+        relativistic_springs::web::xy_choice::offered(c)
+            .into_iter()
+            .map(|q| q.name().to_string())
+    }));
     // One-letter names ("a", "1") are too common as strings to be told apart.
     names.retain(|n| n.len() > 1);
     // Strings that are the same word for something else: an HTML element, a CSS class.

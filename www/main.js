@@ -35,7 +35,7 @@ function ensureWidget(chapter, values) {
   if (widgets.has(chapter)) return widgets.get(chapter);
   const root = document.querySelector(`[data-widget="${chapter}"]`);
   const described = page.chapters.find((c) => c.id === chapter);
-  const view = linkView?.chapter === chapter ? linkView : { plots: "", controls: page.controlSets[0].name };
+  const view = linkView?.chapter === chapter ? linkView : { plots: "", controls: page.controlSets[0].name, xy: "" };
   root.append(document.getElementById("widget-template").content.cloneNode(true));
   buildControls(root, described, page, view.controls);
   if (view.plots) root.dataset.plots = view.plots; // the widget shows the plots a link names
@@ -52,6 +52,7 @@ function ensureWidget(chapter, values) {
   }
   widget.set_theme(themeInEffect(theme.asked()));
   if (view.plots) linkIgnored.push(...[...plots_left_out(chapter, view.plots)].map(([value, reason]) => ({ name: "plots", value, reason })));
+  if (view.xy) linkIgnored.push(...[...widget.set_xy(view.xy)].map(([value, reason]) => ({ name: "xy", value, reason })));
   if (linkUnits) linkIgnored.push(...unitsFromLink(widget));
   applyUnits(widget, units.current());
   const entry = { widget, root, controls: view.controls };

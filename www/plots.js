@@ -31,7 +31,7 @@ function attempt(root, call) {
 
 /**
  * Wires the plots of the widget in `root`. `onCursor()` runs after the playback cursor moved
- * (so the controls can show it).
+ * or the graph's axes changed (so the controls and the link can show it).
  */
 export function wirePlots(root, widget, onCursor) {
   const plots = root.querySelector(".plots");
@@ -40,6 +40,15 @@ export function wirePlots(root, widget, onCursor) {
   status.dataset.plotsStatus = "";
   status.setAttribute("role", "status");
   plots.before(status);
+
+  // The graph's axis menus: the widget checks the name and keeps the choice (and the link follows).
+  plots.addEventListener("change", (event) => {
+    const menu = event.target.closest?.("select[data-plot-axis]");
+    if (!menu) return;
+    status.textContent = "";
+    const plot = Number(menu.closest("[data-plot-index]").dataset.plotIndex);
+    if (attempt(root, () => widget.set_xy_axis(plot, menu.dataset.plotAxis, menu.value))) onCursor();
+  });
 
   plots.addEventListener("click", (event) => {
     const target = event.target.closest("button");

@@ -4,7 +4,8 @@
 // state = { chapter: one of the page description's chapter ids, embed: boolean,
 //           theme: one of the description's themes or null (follow the reader's preference),
 //           units: null (nondimensional) or { system, mass, k } as the link gives them,
-//           view: { plots: "" or the plots a link names, controls: a control set's name },
+//           view: { plots: "" or the plots a link names, controls: a control set's name,
+//                   xy: "" or the graph's axes a link names ("x1,p1": across, then up) },
 //           values: { name: "string value", ... } }
 // The widget (Rust) owns the meaning of every value: it parses and validates each one
 // (widget.set_param throws an Error with a readable message) and says which of its settings
@@ -44,7 +45,7 @@ export function parseQuery(search, page) {
   let theme = null;
   let unitsAsked = null; // what the link says of the units, field by field
   let unknownChapter = null;
-  const view = { plots: "", controls: page.controlSets[0].name };
+  const view = { plots: "", controls: page.controlSets[0].name, xy: "" };
   const controlSets = page.controlSets.map((c) => c.name);
   for (const [name, value] of query) {
     if (seen.has(name)) {
@@ -72,6 +73,8 @@ export function parseQuery(search, page) {
       else ignored.push(ignoredItem(name, value, `must be one of ${controlSets.join(", ")}; showing every control`));
     } else if (name === "plots" && value.length <= 4 * page.maxValueChars) {
       view.plots = value; // the widget keeps the names of its chapter's plots (Widget::new reads them from its root)
+    } else if (name === "xy" && value.length <= page.maxValueChars) {
+      view.xy = value; // the widget checks the names against its chapter's columns (widget.set_xy)
     } else if ((name === "mass" || name === "k") && value.length <= page.maxValueChars) {
       unitsAsked = { ...unitsAsked, [name]: value };
     } else if (value.length > page.maxValueChars) {
@@ -87,7 +90,8 @@ export function parseQuery(search, page) {
 /**
  * Writes a state as a relative query string ("?chapter=...&...", plus "&embed=1" if embedded and
  * "&theme=..." if a theme was asked for, "&units=si&mass=...&k=..." for SI units, "&plots=..."
- * and "&controls=..." for a widget that shows less than all of it).
+ * and "&controls=..." for a widget that shows less than all of it, "&xy=..." for the graph's
+ * axes when not the chapter's own).
  */
 export function toQuery(state) {
   const query = new URLSearchParams();
@@ -95,6 +99,7 @@ export function toQuery(state) {
   for (const [name, value] of Object.entries(state.values)) query.set(name, value);
   if (state.view?.plots) query.set("plots", state.view.plots);
   if (state.view?.controls && state.view.controls !== "full") query.set("controls", state.view.controls);
+  if (state.view?.xy) query.set("xy", state.view.xy);
   if (state.embed) query.set("embed", "1");
   if (state.theme) query.set("theme", state.theme);
   if (state.units?.system === "si") {
@@ -119,7 +124,7 @@ export function linkTo(state, href = window.location.href) {
 export function widgetState(chapter, widget, embed = false, theme = null, units = null, controls = "full") {
   const values = {};
   for (const [name, value] of widget.state_pairs()) values[name] = value;
-  return { chapter, embed, theme, units, view: { plots: widget.plots_value(), controls }, values };
+  return { chapter, embed, theme, units, view: { plots: widget.plots_value(), controls, xy: widget.xy_value() }, values };
 }
 
 /**

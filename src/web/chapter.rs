@@ -36,6 +36,8 @@ pub enum PlotKind {
     EnergySplit,
     /// Model R's swing against its exponential law, the chain's beside it (log scale).
     Growth,
+    /// Graph anything: one of the run's quantities against another, as the reader picks.
+    Xy,
 }
 
 impl PlotKind {
@@ -55,6 +57,7 @@ impl PlotKind {
             PlotKind::Spacetime => "spacetime",
             PlotKind::EnergySplit => "energy-split",
             PlotKind::Growth => "growth",
+            PlotKind::Xy => "graph",
         }
     }
 }
@@ -150,16 +153,16 @@ impl Chapter {
     pub fn plots(self) -> &'static [PlotKind] {
         use PlotKind::*;
         match self {
-            Chapter::Intro => &[Position, Velocity, Energy, Phase],
-            Chapter::Relativistic => &[Position, Velocity, Energy, Phase, PeriodAmplitude],
+            Chapter::Intro => &[Position, Velocity, Energy, Phase, Xy],
+            Chapter::Relativistic => &[Position, Velocity, Energy, Phase, PeriodAmplitude, Xy],
             Chapter::Delayed => &[
-                Position, Velocity, Energy, Envelope, Spectrum, Delay, Spacetime,
+                Position, Velocity, Energy, Envelope, Spectrum, Delay, Spacetime, Xy,
             ],
             Chapter::Combined => &[
-                Position, Velocity, Energy, HalfPeriod, Delay, Spacetime, Phase,
+                Position, Velocity, Energy, HalfPeriod, Delay, Spacetime, Phase, Xy,
             ],
-            Chapter::SpringBody => &[Position, EnergySplit, Growth],
-            Chapter::Closing => &[Position, Velocity, Energy],
+            Chapter::SpringBody => &[Position, EnergySplit, Growth, Xy],
+            Chapter::Closing => &[Position, Velocity, Energy, Xy],
         }
     }
 }

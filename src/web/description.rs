@@ -1,6 +1,7 @@
 //! The page's description: every name the page shows or sends, defined in Rust and read by the
 //! JavaScript once at start (`page_description()`, a JSON text): the chapters (id, title, the
-//! settings each takes, its parameter controls and plots), every setting with its control and
+//! settings each takes, its parameter controls, plots and the quantities its graph offers, by
+//! the CSV's column names), every setting with its control and
 //! limits, the readouts, the display themes, and the limit on a link's values. The page builds
 //! its navigation, controls and readouts from it; `www/` and `index.html` hold no second list.
 
@@ -13,6 +14,7 @@ use super::json::{array, object, text};
 use super::readout::Readout;
 use super::setting_specs::{Input, SettingSpec, MAX_VALUE_CHARS, SETTINGS};
 use super::view_choice::{ControlSet, PLOT_KINDS};
+use super::xy_choice::{label, offered};
 
 /// The name a chapter's files carry: `intro`, `ch2`, ...
 fn file_part(c: Chapter) -> String {
@@ -39,6 +41,10 @@ fn chapter(c: Chapter) -> String {
         .plots()
         .iter()
         .map(|&k| object(&[("name", text(k.name())), ("caption", text(caption(k)))]));
+    // What the graph-anything plot offers on its axes: the CSV's column names and more.
+    let quantities = offered(c)
+        .into_iter()
+        .map(|q| object(&[("name", text(q.name())), ("label", text(label(q)))]));
     // A menu whose values differ in this chapter: {"method": [["accurate", "…"], …]}.
     let choices: Vec<(&str, String)> = c
         .fields()
@@ -53,6 +59,7 @@ fn chapter(c: Chapter) -> String {
         ("fields", array(c.fields().iter().map(|f| text(f)))),
         ("choices", object(&choices)),
         ("plots", array(plots)),
+        ("quantities", array(quantities)),
     ])
 }
 

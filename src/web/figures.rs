@@ -11,6 +11,7 @@ use super::figures_analysis as an;
 use super::recording::{history, run_style, span, tag, upto};
 use super::runner::View;
 use super::selection::Pick;
+use super::xy_choice::XyAxes;
 use crate::experiment::Run;
 
 /// The caption (and accessible name) of a plot.
@@ -32,6 +33,9 @@ pub fn caption(kind: PlotKind) -> &'static str {
         }
         PlotKind::Growth => {
             "Mass 1's swing at each turning point on a log scale, with model R's law e^(στ), σ the real part of the root of s² + 1 + e^(−sL) = 0."
+        }
+        PlotKind::Xy => {
+            "Graph anything: choose the quantities across and up from the run's columns (the CSV's), over the same window as the phase portrait."
         }
         PlotKind::Spacetime => {
             "Spacetime: world lines of both masses over the whole run (or its last periods), and the light signals each mass feels at the cursor, sent by the other at its retarded time."
@@ -57,10 +61,10 @@ pub fn is_history(kind: PlotKind) -> bool {
 }
 
 /// Most points a phase portrait draws (its segments are long: they cost fill, not count).
-const PHASE_POINTS: usize = 1500;
+pub(super) const PHASE_POINTS: usize = 1500;
 
 /// Keeps at most `max` points, evenly spaced, always including the last.
-fn thin(points: Vec<(f64, f64)>, max: usize) -> Vec<(f64, f64)> {
+pub(super) fn thin(points: Vec<(f64, f64)>, max: usize) -> Vec<(f64, f64)> {
     if points.len() <= max {
         return points;
     }
@@ -125,7 +129,7 @@ fn time_plot(
 }
 
 /// A marker at the last point of every series that has one, in its colour and run.
-fn mark_ends(fig: &mut Figure) {
+pub(super) fn mark_ends(fig: &mut Figure) {
     let ends: Vec<Series> = fig
         .series
         .iter()
@@ -229,6 +233,8 @@ pub struct Options {
     /// The spacetime diagram: only the last few periods before the cursor, at equal scales
     /// (light at 45°), instead of the whole run.
     pub recent: bool,
+    /// The graph-anything plot's axes.
+    pub xy: XyAxes,
 }
 
 /// Builds the figure of one plot for the runs `runs` as `view` shows them (on a log y axis
@@ -268,6 +274,7 @@ pub fn build(kind: PlotKind, runs: &[Pick], view: &View, options: Options) -> Fi
         PlotKind::Spacetime => super::figures_spacetime::spacetime(runs, tau, options.recent),
         PlotKind::EnergySplit => super::figures_spring::energy_split(runs, tau),
         PlotKind::Growth => super::figures_spring::growth(runs, tau),
+        PlotKind::Xy => super::figures_xy::xy_plot(runs, view, options.xy),
     };
     if log {
         charts::to_log_y(&mut fig);

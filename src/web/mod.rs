@@ -34,6 +34,8 @@ pub mod settings;
 pub mod snapshot;
 pub mod track;
 pub mod view_choice;
+pub mod xy_choice;
+mod figures_xy;
 
 #[cfg(target_arch = "wasm32")]
 mod bench;
@@ -69,6 +71,10 @@ mod widget_drag;
 mod widget_frame;
 #[cfg(target_arch = "wasm32")]
 mod widget_plots;
+#[cfg(target_arch = "wasm32")]
+mod widget_xy;
+#[cfg(target_arch = "wasm32")]
+mod xy_menus;
 
 #[cfg(target_arch = "wasm32")]
 pub use bench::core_steps_per_second;

@@ -69,7 +69,7 @@ pub fn panel_figure(kind: PlotKind, picks: &[Pick], view: &View, ask: &PanelAsk)
         None => *view,
     };
     let mut fig = build(kind, picks, &window, ask.options);
-    in_units(&mut fig, kind, &ask.units);
+    in_units(&mut fig, kind, ask.options.xy, &ask.units);
     if let Some(z) = zoom {
         fig.x_range = Some(z);
         fig.soft_ranges.0 = false;
@@ -339,7 +339,7 @@ mod tests {
         let ask = PanelAsk {
             options: Options {
                 log: true,
-                recent: false,
+                ..Options::default()
             },
             ..PanelAsk::default()
         };

@@ -6,10 +6,11 @@ use crate::charts::Figure;
 
 use super::chapter::PlotKind;
 use super::display_units::{significant, Dimension, UnitSystem};
+use super::xy_choice::XyAxes;
 
-/// What the x and y axes of plot `kind` measure, as `fig` was built (the energy plot shows
+/// What the x and y axes of plot `kind` measure (the graph's: those of its `xy` axes), as `fig` was built (the energy plot shows
 /// E − E₀ for one run but a ratio when runs are compared; the phase portrait shows v or p).
-pub fn axis_dimensions(kind: PlotKind, fig: &Figure) -> (Dimension, Dimension) {
+pub fn axis_dimensions(kind: PlotKind, fig: &Figure, xy: XyAxes) -> (Dimension, Dimension) {
     use Dimension::*;
     match kind {
         PlotKind::Position | PlotKind::Envelope => (Time, Length),
@@ -23,6 +24,7 @@ pub fn axis_dimensions(kind: PlotKind, fig: &Figure) -> (Dimension, Dimension) {
         PlotKind::Spectrum => (Frequency, Ratio),
         PlotKind::Delay | PlotKind::HalfPeriod => (Time, Time),
         PlotKind::Spacetime => (Length, LightTime),
+        PlotKind::Xy => xy.dimensions(),
     }
 }
 
@@ -34,11 +36,11 @@ fn scale_range(range: &mut Option<(f64, f64)>, f: f64) {
 
 /// Converts `fig`, built for plot `kind`, to `units`: every point, reference line and fixed
 /// range times its axis's factor, and the axis titles in that system ("time t (s)").
-pub fn in_units(fig: &mut Figure, kind: PlotKind, units: &UnitSystem) {
+pub fn in_units(fig: &mut Figure, kind: PlotKind, xy: XyAxes, units: &UnitSystem) {
     if !units.is_si() {
         return;
     }
-    let (dx, dy) = axis_dimensions(kind, fig);
+    let (dx, dy) = axis_dimensions(kind, fig, xy);
     let (fx, fy) = (units.factor(dx), units.factor(dy));
     // On a log axis the figure holds log10 y: a factor is a shift there.
     let y = |v: f64| if fig.y_log { v + fy.log10() } else { v * fy };
@@ -57,6 +59,9 @@ pub fn in_units(fig: &mut Figure, kind: PlotKind, units: &UnitSystem) {
     fig.y_range = fig.y_range.map(|(lo, hi)| (y(lo), y(hi)));
     fig.x_label = units.axis_title(&fig.x_label, dx);
     fig.y_label = units.axis_title(&fig.y_label, dy);
+    if kind == PlotKind::Xy {
+        fig.title = fig.title.replace('τ', "t"); // "t − r₁ against x₁", as its axes read
+    }
     if kind == PlotKind::Energy {
         let f = units.factor(Dimension::Energy);
         let unit = units.unit(Dimension::Energy);
@@ -146,7 +151,7 @@ mod tests {
         // 4 kg on 1 N/m: t0 = 2 s, x0 = 2 c s.
         let units = si(4.0, 1.0);
         let mut fig = natural.clone();
-        in_units(&mut fig, PlotKind::Position, &units);
+        in_units(&mut fig, PlotKind::Position, XyAxes::default(), &units);
         assert_eq!(fig.x_label, "time t (s)");
         assert_eq!(fig.y_label, "position x (m)");
         for (a, b) in natural.series.iter().zip(&fig.series) {
@@ -158,7 +163,7 @@ mod tests {
         let (lo, hi) = natural.x_range.expect("a time window");
         assert_eq!(fig.x_range, Some((2.0 * lo, 2.0 * hi)));
         let mut same = natural.clone();
-        in_units(&mut same, PlotKind::Position, &UnitSystem::Natural);
+        in_units(&mut same, PlotKind::Position, XyAxes::default(), &UnitSystem::Natural);
         assert_eq!(
             same, natural,
             "natural units leave the figure exactly as built"
@@ -177,8 +182,8 @@ mod tests {
                     &runner.view(),
                     Options::default(),
                 );
-                let (dx, dy) = axis_dimensions(kind, &fig);
-                in_units(&mut fig, kind, &units);
+                let (dx, dy) = axis_dimensions(kind, &fig, XyAxes::default());
+                in_units(&mut fig, kind, XyAxes::default(), &units);
                 for (label, d) in [(&fig.x_label, dx), (&fig.y_label, dy)] {
                     let unit = units.unit(d);
                     assert!(label.ends_with(&format!("({unit})")) || unit.is_empty());
@@ -199,7 +204,7 @@ mod tests {
             crate::charts::SeriesStyle::solid(0),
         ));
         fig.y_range = Some((-3.0, 0.0));
-        in_units(&mut fig, PlotKind::Envelope, &si(1.0, 1.0));
+        in_units(&mut fig, PlotKind::Envelope, XyAxes::default(), &si(1.0, 1.0));
         let shift = SPEED_OF_LIGHT.log10();
         assert!((fig.series[0].points[0].1 - (shift - 2.0)).abs() < 1e-12);
         assert_eq!(fig.y_range, Some((shift - 3.0, shift)));
@@ -217,7 +222,7 @@ mod tests {
             Options::default(),
         );
         assert!(fig.hlines.iter().any(|l| l.0 == 1.0), "drawn at v = c");
-        in_units(&mut fig, PlotKind::Velocity, &si(1.0, 1.0));
+        in_units(&mut fig, PlotKind::Velocity, XyAxes::default(), &si(1.0, 1.0));
         assert!(fig.hlines.iter().any(|l| l.0 == SPEED_OF_LIGHT));
         assert_eq!(fig.y_label, "velocity v (m/s)");
     }

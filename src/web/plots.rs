@@ -18,6 +18,8 @@ use super::plot_nav::PlotNav;
 use super::plot_panel::{Overlay, PanelView};
 use super::runner::View;
 use super::selection::Selection;
+use super::xy_choice::XyAxes;
+use super::xy_menus::show_axes;
 
 /// What a plot must redraw at the next frame, beyond what the frame draws anyway.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord)]
@@ -51,6 +53,8 @@ pub struct PlotView {
     pub log: bool,
     /// The spacetime diagram's last few periods instead of the whole run.
     pub recent: bool,
+    /// The graph-anything plot's axes (shown in its menus, see `xy_menus`).
+    pub xy: XyAxes,
     legend_key: String,
     /// The units the page shows (set by the widget; zoom ranges are in them).
     pub units: UnitSystem,
@@ -122,11 +126,17 @@ impl PlotView {
             drag: None,
             log: false,
             recent: false,
+            xy: XyAxes::default(),
             legend_key: String::new(),
             drawn_ms: f64::NEG_INFINITY,
             stale: Stale::Full,
             units: UnitSystem::Natural,
         })
+    }
+
+    /// Its tools: the graph-anything plot's axis menus go there (`xy_menus`).
+    pub fn tools(&self) -> &Element {
+        &self.tools
     }
 
     /// Its kind.
@@ -213,6 +223,7 @@ impl PlotView {
             options: Options {
                 log: self.log,
                 recent: self.recent,
+                xy: self.xy,
             },
             zoom_x: self.nav.zoom_x,
             zoom_y,
@@ -393,6 +404,9 @@ impl PlotView {
 
     /// The tools' states: log and window pressed or not, reset enabled when zoomed.
     fn show_tools(&self) -> Result<(), JsValue> {
+        if self.kind == PlotKind::Xy {
+            show_axes(&self.tools, self.xy)?;
+        }
         let zoomed = self.is_zoomed();
         let list = self.tools.query_selector_all("[data-plot-action]")?;
         for i in 0..list.length() {

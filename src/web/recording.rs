@@ -59,9 +59,15 @@ pub fn uniform(t: &[f64], y: &[f64]) -> (f64, Vec<f64>) {
 
 /// The rows of `run` in the view's window up to its cursor: a column's slice.
 pub fn span<'a>(run: &'a Run, view: &View, column: Column) -> &'a [f64] {
+    let (start, end) = rows(run, view);
+    &run.trace().column(column)[start..end]
+}
+
+/// The rows `start..end` of a run's trace in the view's window, up to the cursor.
+pub fn rows(run: &Run, view: &View) -> (usize, usize) {
     let end = run.row_at(view.tau) + 1;
     let start = run.trace().column(Column::Tau)[..end].partition_point(|&t| t < view.from);
-    &run.trace().column(column)[start..end]
+    (start, end)
 }
 
 /// A run's style: palette colour by index, dashed if it is a comparison run.

@@ -6,7 +6,7 @@
 use super::chapter::{Chapter, PlotKind};
 
 /// Every plot kind, in the order the chapters name them.
-pub const PLOT_KINDS: [PlotKind; 12] = [
+pub const PLOT_KINDS: [PlotKind; 13] = [
     PlotKind::Position,
     PlotKind::Velocity,
     PlotKind::Energy,
@@ -19,6 +19,7 @@ pub const PLOT_KINDS: [PlotKind; 12] = [
     PlotKind::Spacetime,
     PlotKind::EnergySplit,
     PlotKind::Growth,
+    PlotKind::Xy,
 ];
 
 /// The set of controls a widget shows.

@@ -84,6 +84,8 @@ impl Widget {
             .enumerate()
             .map(|(i, &kind)| PlotView::create(&container, kind, i))
             .collect::<Result<Vec<_>, _>>()?;
+        let mut plots = plots;
+        super::widget_xy::prepare(&mut plots, chapter)?;
         let count = runner.runs().len();
         let selection = Selection::new(count, Layout::for_widget(chapter, settings.preset, count));
         show_layout(&layout_bar, &selection)?;

@@ -28,6 +28,7 @@ const CH2 = PAGE.chapters[2];
 function fakeWidget() {
   const values = { a: '0.01', dt: '0.005', method: 'accurate', preset: '', speed: '2' };
   const applied = [];
+  let xy = "";
   return {
     applied,
     fields: () => 'a dt method',
@@ -42,6 +43,8 @@ function fakeWidget() {
       applied.push(name);
     },
     plots_value: () => '',
+    xy_value: () => xy,
+    set_xy: (text) => { xy = text; },
     state_pairs: () => Object.entries(values).filter(([n, v]) => v !== '' && !(n === 'speed' && v === '2')),
   };
 }
@@ -49,9 +52,9 @@ function fakeWidget() {
 test('a query string is read into chapter, embed flag and values', () => {
   const s = parseQuery('?chapter=2&a=0.05&dt=0.005&method=thesis&embed=1', PAGE);
   assert.deepEqual(s, {
-    chapter: '2', embed: true, theme: null, units: null, view: { plots: '', controls: 'full' }, values: { a: '0.05', dt: '0.005', method: 'thesis' }, ignored: [], unknownChapter: null,
+    chapter: '2', embed: true, theme: null, units: null, view: { plots: '', controls: 'full', xy: '' }, values: { a: '0.05', dt: '0.005', method: 'thesis' }, ignored: [], unknownChapter: null,
   });
-  assert.deepEqual(parseQuery('', PAGE), { chapter: 'intro', embed: false, theme: null, units: null, view: { plots: '', controls: 'full' }, values: {}, ignored: [], unknownChapter: null });
+  assert.deepEqual(parseQuery('', PAGE), { chapter: 'intro', embed: false, theme: null, units: null, view: { plots: '', controls: 'full', xy: '' }, values: {}, ignored: [], unknownChapter: null });
 });
 
 test('a link may ask for a theme; an unknown one is ignored with a reason and round-trips out', () => {
@@ -162,7 +165,7 @@ test('a value refused before the one it needs is tried again after it (beads bef
 
 test('a compact embed link keeps its plots and control set, and an unknown control set is ignored', () => {
   const s = parseQuery('?chapter=2&embed=1&plots=position,energy&controls=basic&a=0.05', PAGE);
-  assert.deepEqual(s.view, { plots: 'position,energy', controls: 'basic' });
+  assert.deepEqual(s.view, { plots: 'position,energy', controls: 'basic', xy: '' });
   assert.deepEqual(s.values, { a: '0.05' }, 'plots and controls are not widget settings');
   const back = toQuery({ chapter: '2', embed: true, values: { a: '0.05' }, view: s.view });
   assert.equal(back, '?chapter=2&a=0.05&plots=position%2Cenergy&controls=basic&embed=1');
@@ -171,5 +174,18 @@ test('a compact embed link keeps its plots and control set, and an unknown contr
   const bad = parseQuery('?controls=tiny', PAGE);
   assert.equal(bad.view.controls, 'full');
   assert.equal(describeIgnored(bad.ignored[0]), 'controls = "tiny": must be one of full, basic; showing every control');
-  assert.deepEqual(widgetState('2', fakeWidget(), true, null, null, 'basic').view, { plots: '', controls: 'basic' });
+  assert.deepEqual(widgetState('2', fakeWidget(), true, null, null, 'basic').view, { plots: '', controls: 'basic', xy: '' });
+});
+
+test('a link keeps the graph\'s axes as xy=across,up and writes them back from the widget', () => {
+  const s = parseQuery('?chapter=2&xy=x1,p1&a=0.05', PAGE);
+  assert.equal(s.view.xy, 'x1,p1');
+  assert.deepEqual(s.values, { a: '0.05' }, 'xy is not a widget setting: the widget checks its names');
+  const back = toQuery({ chapter: '2', values: {}, view: { plots: '', controls: 'full', xy: 'x1,p1' } });
+  assert.equal(back, '?chapter=2&xy=x1%2Cp1');
+  assert.equal(parseQuery(back, PAGE).view.xy, 'x1,p1', 'round trip');
+  const widget = fakeWidget();
+  widget.set_xy('tau,delay1');
+  assert.equal(widgetState('2', widget).view.xy, 'tau,delay1');
+  assert.equal(toQuery({ chapter: '2', values: {}, view: { plots: '', controls: 'full', xy: '' } }), '?chapter=2', 'the chapter\'s own axes add nothing');
 });

@@ -1,0 +1,122 @@
+//! The graph-anything plot: one chosen quantity of each run against another (`xy_choice`),
+//! over the view's window up to the cursor like the phase portrait, with the present marked.
+//! A run whose model lacks a chosen quantity (the chain has no retarded time) is left out and
+//! the title says so.
+
+use crate::charts::{line_figure, Curve, Figure};
+use crate::experiment::Run;
+use crate::quantity::Quantity;
+
+use super::figures::{mark_ends, thin, PHASE_POINTS};
+use super::recording::{rows, run_style, tag};
+use super::runner::View;
+use super::selection::Pick;
+use super::xy_choice::{label, symbol, XyAxes};
+
+/// Whether `run` has quantity `q`.
+fn has(run: &Run, q: Quantity) -> bool {
+    Quantity::named(run.params().model, q.name()).is_some()
+}
+
+/// The points (x, y) of `run` for `axes` in the view's window, up to the cursor.
+pub fn xy_points(run: &Run, view: &View, axes: XyAxes) -> Vec<(f64, f64)> {
+    let (from, to) = rows(run, view);
+    let xs = axes.x.values(run.trace(), from, to);
+    let ys = axes.y.values(run.trace(), from, to);
+    xs.iter().copied().zip(ys.iter().copied()).collect()
+}
+
+/// The figure: `axes.y` against `axes.x` for every run that has both, thinned like the phase
+/// portrait's orbits.
+pub fn xy_plot(runs: &[Pick], view: &View, axes: XyAxes) -> Figure {
+    let (drawn, lacking): (Vec<&Pick>, Vec<&Pick>) = runs
+        .iter()
+        .partition(|p| has(p.run, axes.x) && has(p.run, axes.y));
+    let orbits: Vec<Vec<(f64, f64)>> = drawn
+        .iter()
+        .map(|p| thin(xy_points(p.run, view, axes), PHASE_POINTS))
+        .collect();
+    let curves: Vec<Curve> = drawn
+        .iter()
+        .zip(&orbits)
+        .map(|(p, orbit)| {
+            Curve::pairs(&p.run.spec().label, orbit).styled(run_style(p.colour, p.run))
+        })
+        .collect();
+    let mut title = format!("{} against {}", symbol(axes.y), symbol(axes.x));
+    if !lacking.is_empty() {
+        let names: Vec<&str> = lacking.iter().map(|p| p.run.spec().label.as_str()).collect();
+        title = format!("{title} (not in {})", names.join(", "));
+    }
+    let mut fig = line_figure(&title, label(axes.x), label(axes.y), &curves)
+        .with_legend(drawn.len() > 1);
+    tag(&mut fig, &drawn.iter().map(|p| p.id).collect::<Vec<_>>());
+    mark_ends(&mut fig);
+    fig
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::trace::Column;
+    use crate::web::chapter::Chapter;
+    use crate::web::runner::Runner;
+    use crate::web::selection::all;
+    use crate::web::settings::Settings;
+
+    fn run_of(chapter: Chapter, steps: u64) -> Runner {
+        let mut runner = Runner::new(Settings::new(chapter).runs(), 0).expect("runs");
+        runner.advance_live(steps);
+        runner
+    }
+
+    #[test]
+    fn p1_against_x1_is_the_traces_own_rows_in_the_window() {
+        let runner = run_of(Chapter::Relativistic, 3000);
+        let run = &runner.runs()[0];
+        let view = runner.view();
+        let axes = XyAxes::default();
+        let points = xy_points(run, &view, axes);
+        let (from, to) = rows(run, &view);
+        assert!(to - from > 100 && points.len() == to - from);
+        let (x1, p1) = (run.trace().column(Column::X1), run.trace().column(Column::P1));
+        for (k, p) in points.iter().enumerate() {
+            assert_eq!(*p, (x1[from + k], p1[from + k]));
+        }
+        let fig = xy_plot(&all(runner.runs()), &view, axes);
+        assert_eq!((fig.x_label.as_str(), fig.y_label.as_str()), ("position x₁", "momentum p₁"));
+        assert_eq!(fig.title, "p₁ against x₁");
+        // The orbit spans the amplitude: x₁ from −a to a (to the thinning's and the window's
+        // sampling, 1 % of a at dτ = 0.01 and a = 1).
+        let a = run.params().a;
+        let xs = fig.series[0].points.iter().map(|p| p.0);
+        let (lo, hi) = xs.fold((f64::MAX, f64::MIN), |(l, h), x| (l.min(x), h.max(x)));
+        assert!((lo + a).abs() < 0.01 * a && (hi - a).abs() < 0.01 * a, "{lo}..{hi}");
+        // The main run's marker is the present, at the cursor's row.
+        let marker = fig
+            .series
+            .iter()
+            .rfind(|s| s.run == Some(0) && s.points.len() == 1);
+        assert_eq!(marker.map(|s| s.points[0]), points.last().copied());
+    }
+
+    #[test]
+    fn the_delay_is_tau_less_r1_and_a_run_without_it_is_named_in_the_title() {
+        let runner = run_of(Chapter::Delayed, 2000);
+        let run = &runner.runs()[0];
+        let view = runner.view();
+        let axes = XyAxes::default_for(Chapter::Delayed);
+        let points = xy_points(run, &view, axes);
+        let (from, _) = rows(run, &view);
+        let (tau, r1) = (run.trace().column(Column::Tau), run.trace().column(Column::R1));
+        for (k, p) in points.iter().enumerate() {
+            assert_eq!(p.1, tau[from + k] - r1[from + k]);
+        }
+        // Chapter 4: model R has retarded times, the chain beside it has none.
+        let runner = run_of(Chapter::SpringBody, 200);
+        let fig = xy_plot(&all(runner.runs()), &runner.view(), axes);
+        let chain = &runner.runs()[1];
+        assert!(fig.title.ends_with(&format!("(not in {})", chain.spec().label)), "{}", fig.title);
+        assert!(fig.series.iter().all(|s| s.run != Some(1)));
+    }
+}
