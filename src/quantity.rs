@@ -108,7 +108,17 @@ mod tests {
         // The chain's forces are local: no retarded times, so no delays.
         assert_eq!(
             names(Model::Chain),
-            ["tau", "x1", "v1", "p1", "energy", "x2", "v2", "p2", "separation"]
+            [
+                "tau",
+                "x1",
+                "v1",
+                "p1",
+                "energy",
+                "x2",
+                "v2",
+                "p2",
+                "separation"
+            ]
         );
         assert_eq!(
             Quantity::named(Model::Delayed, "delay2"),

@@ -1,5 +1,6 @@
 //! Names defined once (issue 8, point 5): the chapters, the settings with their limits, the
-//! readouts, the plot kinds and the graph's quantities are defined in Rust and reach the page as one description
+//! readouts, the plot kinds and the graph's quantities are defined in Rust and reach the page
+//! as one description
 //! (`web::description::page_description`); `index.html` and `www/*.js` hold no second list
 //! of them. (The browser test `tests/e2e/settings.test.mjs` checks that every control the
 //! built page offers is a setting the core takes.)
@@ -65,7 +66,18 @@ fn the_description_is_json_naming_every_chapter_setting_readout_and_plot() {
             .iter()
             .map(|q| q.name().to_string())
             .collect();
-        assert_eq!(names(&json["quantities"], "name"), quantities, "{c:?}");
+        // The graph's entry lists its menus' quantities as [name, axis title] pairs.
+        let graph = json["plots"]
+            .as_array()
+            .and_then(|plots| plots.iter().find(|p| p["name"] == "graph"))
+            .expect("every chapter has a graph");
+        let listed: Vec<&str> = graph["quantities"]
+            .as_array()
+            .expect("a list")
+            .iter()
+            .filter_map(|pair| pair[0].as_str())
+            .collect();
+        assert_eq!(listed, quantities, "{c:?}");
     }
     assert!(d["maxValueChars"].as_u64().is_some_and(|n| n > 0));
 }

@@ -62,7 +62,7 @@ function ensureWidget(chapter, values) {
   const ignored = [...linkIgnored.splice(0), ...restoreValues(widget, values, described, page, menuChoices(root))];
   wireControls(root, widget, () => updateUrl("replace"));
   wireDrag(root, widget, () => updateUrl("replace"));
-  wirePlots(root, widget, () => {
+  wirePlots(root, widget, described, () => {
     render(root, widget); // a plot may have moved the cursor
     updateUrl("replace");
   });

@@ -30,10 +30,45 @@ function attempt(root, call) {
 }
 
 /**
- * Wires the plots of the widget in `root`. `onCursor()` runs after the playback cursor moved
- * or the graph's axes changed (so the controls and the link can show it).
+ * Puts two menus (across, up) in the tools of each plot of `described` (the chapter's entry in
+ * the page description) that lists `quantities`: its [name, axis title] pairs. The menus show
+ * the widget's choice, from its snapshot (see `showAxes`).
  */
-export function wirePlots(root, widget, onCursor) {
+function axisMenus(root, described) {
+  for (const plot of described.plots.filter((p) => p.quantities)) {
+    const tools = root.querySelector(`figure[data-plot-kind="${plot.name}"] .plot-tools`);
+    if (!tools) continue; // a compact embed may leave the graph out
+    const menus = [["x", "Across"], ["y", "Up"]].map(([axis, text]) => {
+      const menu = document.createElement("select");
+      menu.dataset.plotAxis = axis;
+      menu.setAttribute("aria-label", `Quantity ${text.toLowerCase()}`);
+      for (const [name, title] of plot.quantities) menu.append(new Option(title, name));
+      const label = document.createElement("label");
+      label.className = "plot-axis";
+      label.append(text, menu);
+      return label;
+    });
+    tools.prepend(...menus);
+  }
+}
+
+/** Sets the graph's menus to the snapshot's `xy` ([across, up] names, or null). */
+function showAxes(root, xy) {
+  if (!xy) return;
+  for (const menu of root.querySelectorAll("select[data-plot-axis]")) {
+    const name = xy[menu.dataset.plotAxis === "x" ? 0 : 1];
+    if (menu.value !== name) menu.value = name;
+  }
+}
+
+/**
+ * Wires the plots of the widget in `root` (chapter `described` of the page description).
+ * `onCursor()` runs after the playback cursor moved or the graph's axes changed (so the
+ * controls and the link can show it).
+ */
+export function wirePlots(root, widget, described, onCursor) {
+  axisMenus(root, described);
+  root.addEventListener("snapshot", (event) => showAxes(root, event.detail.xy));
   const plots = root.querySelector(".plots");
   const status = document.createElement("p");
   status.className = "plots-status";
@@ -46,8 +81,9 @@ export function wirePlots(root, widget, onCursor) {
     const menu = event.target.closest?.("select[data-plot-axis]");
     if (!menu) return;
     status.textContent = "";
-    const plot = Number(menu.closest("[data-plot-index]").dataset.plotIndex);
-    if (attempt(root, () => widget.set_xy_axis(plot, menu.dataset.plotAxis, menu.value))) onCursor();
+    const [across, up] = [...menu.closest(".plot-tools").querySelectorAll("select[data-plot-axis]")].map((m) => m.value);
+    widget.set_xy(`${across},${up}`); // names the menus offer: nothing is left out
+    onCursor();
   });
 
   plots.addEventListener("click", (event) => {

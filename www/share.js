@@ -183,7 +183,8 @@ export function attachShare(root, widget, chapter, current, embedded, page) {
   let measuring = 0;
   const showSnippet = async (copy) => {
     const panel = bar.querySelector("[data-share-panel]");
-    const state = { ...current(), embed: true, view: chosenView(panel) };
+    const now = current();
+    const state = { ...now, embed: true, view: { ...now.view, ...chosenView(panel) } }; // the graph's axes go along
     const url = linkTo(state);
     const title = `Relativistic Springs: ${document.querySelector(`#h-${chapter.id}`)?.textContent ?? chapter.title}`;
     const hosted = !document.documentElement.hasAttribute("data-single-file");

@@ -1,13 +1,13 @@
 //! The page's description: every name the page shows or sends, defined in Rust and read by the
 //! JavaScript once at start (`page_description()`, a JSON text): the chapters (id, title, the
-//! settings each takes, its parameter controls, plots and the quantities its graph offers, by
-//! the CSV's column names), every setting with its control and
+//! settings each takes, its parameter controls and plots, with the quantities its graph offers
+//! by the CSV's column names), every setting with its control and
 //! limits, the readouts, the display themes, and the limit on a link's values. The page builds
 //! its navigation, controls and readouts from it; `www/` and `index.html` hold no second list.
 
 use crate::charts::THEMES;
 
-use super::chapter::Chapter;
+use super::chapter::{Chapter, PlotKind};
 use super::display_units::UnitSystem;
 use super::figures::caption;
 use super::json::{array, object, text};
@@ -37,14 +37,14 @@ pub fn chapter_settings(c: Chapter) -> Vec<&'static str> {
 }
 
 fn chapter(c: Chapter) -> String {
-    let plots = c
-        .plots()
-        .iter()
-        .map(|&k| object(&[("name", text(k.name())), ("caption", text(caption(k)))]));
-    // What the graph-anything plot offers on its axes: the CSV's column names and more.
-    let quantities = offered(c)
-        .into_iter()
-        .map(|q| object(&[("name", text(q.name())), ("label", text(label(q)))]));
+    // The graph's entry also lists what its menus offer: the CSV's column names and more.
+    let plots = c.plots().iter().map(|&k| {
+        let mut fields = vec![("name", text(k.name())), ("caption", text(caption(k)))];
+        if k == PlotKind::Xy {
+            fields.push(("quantities", quantities(c)));
+        }
+        object(&fields)
+    });
     // A menu whose values differ in this chapter: {"method": [["accurate", "…"], …]}.
     let choices: Vec<(&str, String)> = c
         .fields()
@@ -59,8 +59,16 @@ fn chapter(c: Chapter) -> String {
         ("fields", array(c.fields().iter().map(|f| text(f)))),
         ("choices", object(&choices)),
         ("plots", array(plots)),
-        ("quantities", array(quantities)),
     ])
+}
+
+/// The quantities a chapter's graph offers, as [name, axis title] pairs.
+fn quantities(c: Chapter) -> String {
+    array(
+        offered(c)
+            .into_iter()
+            .map(|q| array([text(q.name()), text(label(q))])),
+    )
 }
 
 /// A menu's (value, text) pairs as a JSON array of pairs.

@@ -8,7 +8,7 @@ use crate::trace::Column;
 use super::chapter::PlotKind;
 use super::event_list::mark_events;
 use super::figures_analysis as an;
-use super::recording::{history, run_style, span, tag, upto};
+use super::recording::{history, mark_ends, run_style, span, tag, thin, upto, PHASE_POINTS};
 use super::runner::View;
 use super::selection::Pick;
 use super::xy_choice::XyAxes;
@@ -60,23 +60,6 @@ pub fn is_history(kind: PlotKind) -> bool {
     )
 }
 
-/// Most points a phase portrait draws (its segments are long: they cost fill, not count).
-pub(super) const PHASE_POINTS: usize = 1500;
-
-/// Keeps at most `max` points, evenly spaced, always including the last.
-pub(super) fn thin(points: Vec<(f64, f64)>, max: usize) -> Vec<(f64, f64)> {
-    if points.len() <= max {
-        return points;
-    }
-    let every = points.len().div_ceil(max);
-    let last = points[points.len() - 1];
-    let mut out: Vec<(f64, f64)> = points.into_iter().step_by(every).collect();
-    if out.last() != Some(&last) {
-        out.push(last);
-    }
-    out
-}
-
 fn xy(run: &Run, view: &View, x: Column, y: Column) -> Vec<(f64, f64)> {
     let (xs, ys) = (span(run, view, x), span(run, view, y));
     xs.iter().copied().zip(ys.iter().copied()).collect()
@@ -126,25 +109,6 @@ fn time_plot(
         }
     }
     fig
-}
-
-/// A marker at the last point of every series that has one, in its colour and run.
-pub(super) fn mark_ends(fig: &mut Figure) {
-    let ends: Vec<Series> = fig
-        .series
-        .iter()
-        .filter_map(|s| {
-            let p = *s.points.last()?;
-            let style = SeriesStyle::markers(s.style.colour, Marker::Circle);
-            Some(Series {
-                label: String::new(),
-                points: vec![p],
-                style,
-                run: s.run,
-            })
-        })
-        .collect();
-    fig.series.extend(ends);
 }
 
 /// Energy: E − E₀ for one run (the charts' energy plot), (E − E₀)/E₀ per run when several are

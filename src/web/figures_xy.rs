@@ -7,8 +7,7 @@ use crate::charts::{line_figure, Curve, Figure};
 use crate::experiment::Run;
 use crate::quantity::Quantity;
 
-use super::figures::{mark_ends, thin, PHASE_POINTS};
-use super::recording::{rows, run_style, tag};
+use super::recording::{mark_ends, rows, run_style, tag, thin, PHASE_POINTS};
 use super::runner::View;
 use super::selection::Pick;
 use super::xy_choice::{label, symbol, XyAxes};
@@ -29,28 +28,34 @@ pub fn xy_points(run: &Run, view: &View, axes: XyAxes) -> Vec<(f64, f64)> {
 /// The figure: `axes.y` against `axes.x` for every run that has both, thinned like the phase
 /// portrait's orbits.
 pub fn xy_plot(runs: &[Pick], view: &View, axes: XyAxes) -> Figure {
-    let (drawn, lacking): (Vec<&Pick>, Vec<&Pick>) = runs
-        .iter()
-        .partition(|p| has(p.run, axes.x) && has(p.run, axes.y));
-    let orbits: Vec<Vec<(f64, f64)>> = drawn
-        .iter()
-        .map(|p| thin(xy_points(p.run, view, axes), PHASE_POINTS))
-        .collect();
-    let curves: Vec<Curve> = drawn
-        .iter()
-        .zip(&orbits)
-        .map(|(p, orbit)| {
-            Curve::pairs(&p.run.spec().label, orbit).styled(run_style(p.colour, p.run))
-        })
-        .collect();
-    let mut title = format!("{} against {}", symbol(axes.y), symbol(axes.x));
-    if !lacking.is_empty() {
-        let names: Vec<&str> = lacking.iter().map(|p| p.run.spec().label.as_str()).collect();
-        title = format!("{title} (not in {})", names.join(", "));
+    // One loop and plain pushes: the page's wasm carries less code than for collects.
+    let mut orbits = Vec::new();
+    let mut owners = Vec::new();
+    let mut lacking = String::new();
+    for p in runs {
+        if has(p.run, axes.x) && has(p.run, axes.y) {
+            orbits.push((p, thin(xy_points(p.run, view, axes), PHASE_POINTS)));
+            owners.push(p.id);
+        } else {
+            lacking.push_str(if lacking.is_empty() {
+                " (not in "
+            } else {
+                ", "
+            });
+            lacking.push_str(&p.run.spec().label);
+        }
     }
-    let mut fig = line_figure(&title, label(axes.x), label(axes.y), &curves)
-        .with_legend(drawn.len() > 1);
-    tag(&mut fig, &drawn.iter().map(|p| p.id).collect::<Vec<_>>());
+    let mut curves = Vec::new();
+    for (p, orbit) in &orbits {
+        curves.push(Curve::pairs(&p.run.spec().label, orbit).styled(run_style(p.colour, p.run)));
+    }
+    if !lacking.is_empty() {
+        lacking.push(')');
+    }
+    let title = format!("{} against {}{lacking}", symbol(axes.y), symbol(axes.x));
+    let mut fig =
+        line_figure(&title, label(axes.x), label(axes.y), &curves).with_legend(owners.len() > 1);
+    tag(&mut fig, &owners);
     mark_ends(&mut fig);
     fig
 }
@@ -79,19 +84,28 @@ mod tests {
         let points = xy_points(run, &view, axes);
         let (from, to) = rows(run, &view);
         assert!(to - from > 100 && points.len() == to - from);
-        let (x1, p1) = (run.trace().column(Column::X1), run.trace().column(Column::P1));
+        let (x1, p1) = (
+            run.trace().column(Column::X1),
+            run.trace().column(Column::P1),
+        );
         for (k, p) in points.iter().enumerate() {
             assert_eq!(*p, (x1[from + k], p1[from + k]));
         }
         let fig = xy_plot(&all(runner.runs()), &view, axes);
-        assert_eq!((fig.x_label.as_str(), fig.y_label.as_str()), ("position x₁", "momentum p₁"));
+        assert_eq!(
+            (fig.x_label.as_str(), fig.y_label.as_str()),
+            ("position x₁", "momentum p₁")
+        );
         assert_eq!(fig.title, "p₁ against x₁");
         // The orbit spans the amplitude: x₁ from −a to a (to the thinning's and the window's
         // sampling, 1 % of a at dτ = 0.01 and a = 1).
         let a = run.params().a;
         let xs = fig.series[0].points.iter().map(|p| p.0);
         let (lo, hi) = xs.fold((f64::MAX, f64::MIN), |(l, h), x| (l.min(x), h.max(x)));
-        assert!((lo + a).abs() < 0.01 * a && (hi - a).abs() < 0.01 * a, "{lo}..{hi}");
+        assert!(
+            (lo + a).abs() < 0.01 * a && (hi - a).abs() < 0.01 * a,
+            "{lo}..{hi}"
+        );
         // The main run's marker is the present, at the cursor's row.
         let marker = fig
             .series
@@ -108,7 +122,10 @@ mod tests {
         let axes = XyAxes::default_for(Chapter::Delayed);
         let points = xy_points(run, &view, axes);
         let (from, _) = rows(run, &view);
-        let (tau, r1) = (run.trace().column(Column::Tau), run.trace().column(Column::R1));
+        let (tau, r1) = (
+            run.trace().column(Column::Tau),
+            run.trace().column(Column::R1),
+        );
         for (k, p) in points.iter().enumerate() {
             assert_eq!(p.1, tau[from + k] - r1[from + k]);
         }
@@ -116,7 +133,12 @@ mod tests {
         let runner = run_of(Chapter::SpringBody, 200);
         let fig = xy_plot(&all(runner.runs()), &runner.view(), axes);
         let chain = &runner.runs()[1];
-        assert!(fig.title.ends_with(&format!("(not in {})", chain.spec().label)), "{}", fig.title);
+        assert!(
+            fig.title
+                .ends_with(&format!("(not in {})", chain.spec().label)),
+            "{}",
+            fig.title
+        );
         assert!(fig.series.iter().all(|s| s.run != Some(1)));
     }
 }

@@ -17,6 +17,7 @@ pub mod figures;
 mod figures_analysis;
 mod figures_spacetime;
 mod figures_spring;
+mod figures_xy;
 pub mod frame_budget;
 pub mod json;
 pub mod messages;
@@ -35,7 +36,6 @@ pub mod snapshot;
 pub mod track;
 pub mod view_choice;
 pub mod xy_choice;
-mod figures_xy;
 
 #[cfg(target_arch = "wasm32")]
 mod bench;
@@ -73,8 +73,6 @@ mod widget_frame;
 mod widget_plots;
 #[cfg(target_arch = "wasm32")]
 mod widget_xy;
-#[cfg(target_arch = "wasm32")]
-mod xy_menus;
 
 #[cfg(target_arch = "wasm32")]
 pub use bench::core_steps_per_second;

@@ -163,7 +163,12 @@ mod tests {
         let (lo, hi) = natural.x_range.expect("a time window");
         assert_eq!(fig.x_range, Some((2.0 * lo, 2.0 * hi)));
         let mut same = natural.clone();
-        in_units(&mut same, PlotKind::Position, XyAxes::default(), &UnitSystem::Natural);
+        in_units(
+            &mut same,
+            PlotKind::Position,
+            XyAxes::default(),
+            &UnitSystem::Natural,
+        );
         assert_eq!(
             same, natural,
             "natural units leave the figure exactly as built"
@@ -204,7 +209,12 @@ mod tests {
             crate::charts::SeriesStyle::solid(0),
         ));
         fig.y_range = Some((-3.0, 0.0));
-        in_units(&mut fig, PlotKind::Envelope, XyAxes::default(), &si(1.0, 1.0));
+        in_units(
+            &mut fig,
+            PlotKind::Envelope,
+            XyAxes::default(),
+            &si(1.0, 1.0),
+        );
         let shift = SPEED_OF_LIGHT.log10();
         assert!((fig.series[0].points[0].1 - (shift - 2.0)).abs() < 1e-12);
         assert_eq!(fig.y_range, Some((shift - 3.0, shift)));
@@ -222,7 +232,12 @@ mod tests {
             Options::default(),
         );
         assert!(fig.hlines.iter().any(|l| l.0 == 1.0), "drawn at v = c");
-        in_units(&mut fig, PlotKind::Velocity, XyAxes::default(), &si(1.0, 1.0));
+        in_units(
+            &mut fig,
+            PlotKind::Velocity,
+            XyAxes::default(),
+            &si(1.0, 1.0),
+        );
         assert!(fig.hlines.iter().any(|l| l.0 == SPEED_OF_LIGHT));
         assert_eq!(fig.y_label, "velocity v (m/s)");
     }

@@ -10,7 +10,7 @@ use web_sys::{Document, Element};
 use crate::charts::{css, AxisRange, Figure, Theme, ZoomLimits};
 use crate::experiment::Run;
 
-use super::chapter::PlotKind;
+use super::chapter::{Chapter, PlotKind};
 use super::display_units::UnitSystem;
 use super::figures::{caption, is_history, Options};
 use super::plot_figure::{legend, panel_figure, LegendEntry, PanelAsk};
@@ -19,7 +19,6 @@ use super::plot_panel::{Overlay, PanelView};
 use super::runner::View;
 use super::selection::Selection;
 use super::xy_choice::XyAxes;
-use super::xy_menus::show_axes;
 
 /// What a plot must redraw at the next frame, beyond what the frame draws anyway.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord)]
@@ -53,7 +52,7 @@ pub struct PlotView {
     pub log: bool,
     /// The spacetime diagram's last few periods instead of the whole run.
     pub recent: bool,
-    /// The graph-anything plot's axes (shown in its menus, see `xy_menus`).
+    /// The graph-anything plot's axes (its menus show them from the snapshot).
     pub xy: XyAxes,
     legend_key: String,
     /// The units the page shows (set by the widget; zoom ranges are in them).
@@ -132,11 +131,6 @@ impl PlotView {
             stale: Stale::Full,
             units: UnitSystem::Natural,
         })
-    }
-
-    /// Its tools: the graph-anything plot's axis menus go there (`xy_menus`).
-    pub fn tools(&self) -> &Element {
-        &self.tools
     }
 
     /// Its kind.
@@ -404,9 +398,6 @@ impl PlotView {
 
     /// The tools' states: log and window pressed or not, reset enabled when zoomed.
     fn show_tools(&self) -> Result<(), JsValue> {
-        if self.kind == PlotKind::Xy {
-            show_axes(&self.tools, self.xy)?;
-        }
         let zoomed = self.is_zoomed();
         let list = self.tools.query_selector_all("[data-plot-action]")?;
         for i in 0..list.length() {
@@ -427,6 +418,18 @@ impl PlotView {
             }
         }
         Ok(())
+    }
+}
+
+/// The first graph-anything plot's axes, if there is one (the snapshot carries them).
+pub fn graph_axes(plots: &[PlotView]) -> Option<XyAxes> {
+    plots.iter().find(|p| p.kind == PlotKind::Xy).map(|p| p.xy)
+}
+
+/// Gives each graph-anything plot of a `chapter` widget the chapter's own axes.
+pub fn start_graphs(plots: &mut [PlotView], chapter: Chapter) {
+    for p in plots.iter_mut().filter(|p| p.kind == PlotKind::Xy) {
+        p.xy = XyAxes::default_for(chapter);
     }
 }
 

@@ -142,6 +142,8 @@ pub struct Snapshot {
     pub units_si: bool,
     /// A release being set by hand (its value is in `values`), if any.
     pub drag: Option<DragNote>,
+    /// The graph's quantities across and up, by name (its menus show them), if it has one.
+    pub xy: Option<[&'static str; 2]>,
 }
 
 /// The scrub slider's range: its value is the cursor's time in this many parts of the
@@ -249,6 +251,7 @@ impl Snapshot {
             units_si: units.is_si(),
             events: Vec::new(),
             drag: None,
+            xy: None,
         };
         s.follow(runner);
         s.events = listed(runner.runs(), s.tau)
@@ -333,6 +336,11 @@ impl Snapshot {
             ("runs", array(runs)),
             ("readouts", self.readouts_json()),
             ("events", array(events)),
+            (
+                "xy",
+                self.xy
+                    .map_or_else(|| "null".into(), |n| array(n.iter().map(|q| text(q)))),
+            ),
             (
                 "drag",
                 self.drag.as_ref().map_or_else(|| "null".into(), drag_json),

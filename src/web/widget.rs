@@ -18,7 +18,7 @@ use super::layout_bar::{layout_bar, show_layout};
 use super::messages::field_message;
 use super::page_clock::{budget_left, page_clock, PageBudget};
 use super::plot_figure::PanelAsk;
-use super::plots::PlotView;
+use super::plots::{graph_axes, start_graphs, PlotView};
 use super::runner::Runner;
 use super::scene::Scene;
 use super::selection::{Layout, Selection};
@@ -84,8 +84,6 @@ impl Widget {
             .enumerate()
             .map(|(i, &kind)| PlotView::create(&container, kind, i))
             .collect::<Result<Vec<_>, _>>()?;
-        let mut plots = plots;
-        super::widget_xy::prepare(&mut plots, chapter)?;
         let count = runner.runs().len();
         let selection = Selection::new(count, Layout::for_widget(chapter, settings.preset, count));
         show_layout(&layout_bar, &selection)?;
@@ -107,6 +105,7 @@ impl Widget {
             version: 0,
             held: None,
         };
+        start_graphs(&mut widget.plots, chapter);
         widget.refresh();
         Ok(widget)
     }
@@ -438,6 +437,7 @@ impl Widget {
             let (value, note) = held.note();
             self.snapshot.set_drag(value, note);
         }
+        self.snapshot.xy = graph_axes(&self.plots).map(|a| [a.x.name(), a.y.name()]);
         self.publish();
     }
 

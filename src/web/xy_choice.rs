@@ -30,10 +30,11 @@ impl Default for XyAxes {
 }
 
 impl XyAxes {
-    /// What a chapter's graph starts with: the delay against x₁ where the force is retarded
-    /// (a plot no other one shows), else the phase portrait.
+    /// What a chapter's graph starts with: the delay against x₁ where every run's force is
+    /// retarded (a plot no other one shows), else the phase portrait (chapter 4's chain, beside
+    /// model R, has no retarded time).
     pub fn default_for(chapter: Chapter) -> XyAxes {
-        if chapter.model().is_retarded() {
+        if chapter.model().is_retarded() && chapter != Chapter::SpringBody {
             XyAxes {
                 x: Quantity::Column(Column::X1),
                 y: Quantity::Delay1,

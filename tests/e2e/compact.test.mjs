@@ -54,7 +54,7 @@ test('the Embed dialog offers plots and basic controls and shows the measured he
   await waitReady(page);
   const w = '[data-widget="2"]';
   await page.click(`${w} [data-share="embed"]`);
-  for (const kind of ['velocity', 'envelope', 'spectrum', 'delay', 'spacetime']) {
+  for (const kind of ['velocity', 'envelope', 'spectrum', 'delay', 'spacetime', 'graph']) {
     await page.uncheck(`${w} [data-embed-plot="${kind}"]`);
   }
   await page.check(`${w} [data-embed-controls="basic"]`);

@@ -48,9 +48,9 @@ test('chapter 4: both models play side by side, bars, plots, a refused N and the
   const [r, c] = scene.lanes.map((l) => l.energy);
   assert.ok(r.total > r.release, `model R ${r.release} -> ${r.total}`);
   assert.ok(Math.abs(c.total / c.release - 1) < 1e-6, `the chain ${c.release} -> ${c.total}`);
-  // Every canvas drawn, the three plots among them.
+  // Every canvas drawn, the four plots among them.
   const plots = await page.$$eval(`${W} figure[data-plot-kind]`, (fs) => fs.map((f) => f.dataset.plotKind));
-  assert.deepEqual(plots, ['position', 'energy-split', 'growth']);
+  assert.deepEqual(plots, ['position', 'energy-split', 'growth', 'graph']);
   const blank = (await canvasReport(page)).filter((c) => !c.drawn);
   assert.deepEqual(blank, [], 'every visible canvas has something drawn');
   await page.screenshot({ path: `${SCREENSHOTS}/chapter-4.png`, fullPage: true });
