@@ -42,9 +42,13 @@ impl Quantity {
         } else {
             sample_columns(model.is_two_mass())
         };
-        let mut out: Vec<Quantity> = columns.iter().map(|&c| Quantity::Column(c)).collect();
+        let mut out = Vec::with_capacity(columns.len() + 3);
+        for &c in columns {
+            out.push(Quantity::Column(c));
+        }
         if model.is_retarded() {
-            out.extend([Quantity::Delay1, Quantity::Delay2]);
+            out.push(Quantity::Delay1);
+            out.push(Quantity::Delay2);
         }
         if model.is_two_mass() {
             out.push(Quantity::Separation);

@@ -3,12 +3,13 @@
 //! `charts::Figure`s; drawing them is `plots.rs`'s job.
 
 use crate::charts::{self, line_figure, Curve, Figure, Marker, Series, SeriesStyle};
+use crate::quantity::Quantity;
 use crate::trace::Column;
 
 use super::chapter::PlotKind;
 use super::event_list::mark_events;
 use super::figures_analysis as an;
-use super::recording::{history, mark_ends, run_style, span, tag, thin, upto, PHASE_POINTS};
+use super::recording::{history, mark_ends, run_style, span, tag, upto};
 use super::runner::View;
 use super::selection::Pick;
 use super::xy_choice::XyAxes;
@@ -161,31 +162,19 @@ fn energy(runs: &[Pick], tau: f64, log: bool) -> Figure {
 }
 
 /// Phase portrait of mass 1 over the view's window: (x, p) for relativistic models, (x, v)
-/// otherwise; one orbit per run, thinned, with the present marked.
+/// otherwise; the graph's figure of those axes (one orbit per run, thinned, with the present
+/// marked) under its own title.
 fn phase(runs: &[Pick], view: &View) -> Figure {
     let relativistic = runs
         .first()
         .is_some_and(|p| p.run.params().model.is_relativistic());
-    let (col, label) = if relativistic {
-        (Column::P1, "momentum p₁")
-    } else {
-        (Column::V1, "velocity v₁")
+    let y = if relativistic { Column::P1 } else { Column::V1 };
+    let axes = XyAxes {
+        x: Quantity::Column(Column::X1),
+        y: Quantity::Column(y),
     };
-    let orbits: Vec<Vec<(f64, f64)>> = runs
-        .iter()
-        .map(|p| thin(xy(p.run, view, Column::X1, col), PHASE_POINTS))
-        .collect();
-    let curves: Vec<Curve> = runs
-        .iter()
-        .zip(&orbits)
-        .map(|(p, orbit)| {
-            Curve::pairs(&p.run.spec().label, orbit).styled(run_style(p.colour, p.run))
-        })
-        .collect();
-    let mut fig =
-        line_figure("Phase portrait", "position x₁", label, &curves).with_legend(runs.len() > 1);
-    tag(&mut fig, &runs.iter().map(|p| p.id).collect::<Vec<_>>());
-    mark_ends(&mut fig);
+    let mut fig = super::figures_xy::xy_plot(runs, view, axes);
+    fig.title = "Phase portrait".to_string();
     fig
 }
 

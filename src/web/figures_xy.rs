@@ -1,16 +1,33 @@
 //! The graph-anything plot: one chosen quantity of each run against another (`xy_choice`),
-//! over the view's window up to the cursor like the phase portrait, with the present marked.
-//! A run whose model lacks a chosen quantity (the chain has no retarded time) is left out and
-//! the title says so.
+//! over the view's window up to the cursor, with the present marked (the phase portrait is
+//! this figure of x₁ and p₁ or v₁). A run whose model lacks a chosen quantity (the chain has no
+//! retarded time) is left out and the title says so.
 
 use crate::charts::{line_figure, Curve, Figure};
 use crate::experiment::Run;
 use crate::quantity::Quantity;
 
-use super::recording::{mark_ends, rows, run_style, tag, thin, PHASE_POINTS};
+use super::recording::{mark_ends, rows, run_style, tag};
 use super::runner::View;
 use super::selection::Pick;
 use super::xy_choice::{label, symbol, XyAxes};
+
+/// Most points a graph (and the phase portrait) draws (its segments are long: they cost fill, not count).
+const PHASE_POINTS: usize = 1500;
+
+/// Keeps at most `max` points, evenly spaced, always including the last.
+fn thin(points: Vec<(f64, f64)>, max: usize) -> Vec<(f64, f64)> {
+    if points.len() <= max {
+        return points;
+    }
+    let every = points.len().div_ceil(max);
+    let last = points[points.len() - 1];
+    let mut out: Vec<(f64, f64)> = points.into_iter().step_by(every).collect();
+    if out.last() != Some(&last) {
+        out.push(last);
+    }
+    out
+}
 
 /// Whether `run` has quantity `q`.
 fn has(run: &Run, q: Quantity) -> bool {
@@ -22,7 +39,11 @@ pub fn xy_points(run: &Run, view: &View, axes: XyAxes) -> Vec<(f64, f64)> {
     let (from, to) = rows(run, view);
     let xs = axes.x.values(run.trace(), from, to);
     let ys = axes.y.values(run.trace(), from, to);
-    xs.iter().copied().zip(ys.iter().copied()).collect()
+    let mut points = Vec::with_capacity(xs.len());
+    for (x, y) in xs.iter().zip(ys.iter()) {
+        points.push((*x, *y));
+    }
+    points
 }
 
 /// The figure: `axes.y` against `axes.x` for every run that has both, thinned like the phase

@@ -111,23 +111,6 @@ pub fn recent_crossings(run: &Run, end: usize) -> Vec<f64> {
     zero_crossings_with_velocity(taus, x1, v1)
 }
 
-/// Most points a phase portrait draws (its segments are long: they cost fill, not count).
-pub const PHASE_POINTS: usize = 1500;
-
-/// Keeps at most `max` points, evenly spaced, always including the last.
-pub fn thin(points: Vec<(f64, f64)>, max: usize) -> Vec<(f64, f64)> {
-    if points.len() <= max {
-        return points;
-    }
-    let every = points.len().div_ceil(max);
-    let last = points[points.len() - 1];
-    let mut out: Vec<(f64, f64)> = points.into_iter().step_by(every).collect();
-    if out.last() != Some(&last) {
-        out.push(last);
-    }
-    out
-}
-
 /// A marker at the last point of every series that has one, in its colour and run.
 pub fn mark_ends(fig: &mut Figure) {
     let ends: Vec<Series> = fig

@@ -23,23 +23,22 @@ impl Widget {
     pub fn set_xy(&mut self, text: &str) -> js_sys::Array {
         let chapter = self.settings.chapter;
         let out = js_sys::Array::new();
-        let mut any = false;
-        for p in self.graphs() {
-            let (axes, left_out) = choose_axes(chapter, text, p.xy);
-            if axes != p.xy {
-                p.xy = axes;
-                p.reset();
-            }
-            if !any {
+        // A widget has one graph at most (a chapter names each plot once).
+        match self.graphs().next() {
+            Some(p) => {
+                let (axes, left_out) = choose_axes(chapter, text, p.xy);
+                if axes != p.xy {
+                    p.xy = axes;
+                    p.reset();
+                }
                 for l in left_out {
                     out.push(&js_sys::Array::of2(&l.name.into(), &l.reason.into()));
                 }
             }
-            any = true;
-        }
-        if !any {
-            let why = "this widget shows no graph (add graph to its plots)";
-            out.push(&js_sys::Array::of2(&text.into(), &why.into()));
+            None => {
+                let why = "this widget shows no graph (add graph to its plots)";
+                out.push(&js_sys::Array::of2(&text.into(), &why.into()));
+            }
         }
         self.refresh();
         out

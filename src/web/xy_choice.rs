@@ -103,8 +103,14 @@ pub fn dimension(q: Quantity) -> Dimension {
 /// one name alone, or none, changes nothing; names past the second are left out.
 pub fn choose_axes(chapter: Chapter, text: &str, from: XyAxes) -> (XyAxes, Vec<LeftOut>) {
     let offered = offered(chapter);
-    let names: Vec<&str> = offered.iter().map(|q| q.name()).collect();
-    let asked: Vec<&str> = text.split(',').map(str::trim).collect();
+    // Loops and pushes rather than collects: less code in the page's wasm.
+    let mut names = String::new();
+    for q in &offered {
+        if !names.is_empty() {
+            names.push_str(", ");
+        }
+        names.push_str(q.name());
+    }
     let mut left_out = Vec::new();
     let mut leave = |name: &str, reason: String| {
         left_out.push(LeftOut {
@@ -112,23 +118,20 @@ pub fn choose_axes(chapter: Chapter, text: &str, from: XyAxes) -> (XyAxes, Vec<L
             reason,
         })
     };
-    if asked.len() < 2 {
+    if !text.contains(',') {
         let reason = "needs two column names, across then up, as in x1,p1".to_string();
         leave(text, reason);
         return (from, left_out);
     }
     let mut axes = from;
-    for (i, name) in asked.iter().enumerate() {
-        let found = offered.iter().copied().find(|q| q.name() == *name);
+    for (i, name) in text.split(',').map(str::trim).enumerate() {
+        let found = offered.iter().copied().find(|q| q.name() == name);
         match (i, found) {
             (0, Some(q)) => axes.x = q,
             (1, Some(q)) => axes.y = q,
             (0 | 1, None) => leave(
                 name,
-                format!(
-                    "not a column of this chapter's runs (they have {})",
-                    names.join(", ")
-                ),
+                format!("not a column of this chapter's runs (they have {names})"),
             ),
             _ => leave(name, "only two names are used: across, then up".into()),
         }
