@@ -18,8 +18,11 @@ const TYPES = {
 /**
  * Starts serving `dir` on 127.0.0.1:`port` under the URL path `prefix` (so a test can host the
  * site under a sub-path as a course server would); resolves to the http.Server once it listens.
+ * `cors`: every response allows any origin, as static hosts such as GitHub Pages send (a page
+ * elsewhere can then load the inline widget's module script and its wasm); `csp`: the policy
+ * header (a test's host page sends its own).
  */
-export function serve(dir, port = 0, prefix = '/') {
+export function serve(dir, port = 0, prefix = '/', { cors = false, csp = CSP } = {}) {
   const root = resolve(dir);
   const server = createServer(async (req, res) => {
     try {
@@ -32,8 +35,9 @@ export function serve(dir, port = 0, prefix = '/') {
       const body = await readFile(path);
       res.writeHead(200, {
         'Content-Type': TYPES[extname(path)] ?? 'application/octet-stream',
-        'Content-Security-Policy': CSP,
+        'Content-Security-Policy': csp,
         'Cache-Control': 'no-cache',
+        ...(cors ? { 'Access-Control-Allow-Origin': '*' } : {}),
       });
       res.end(body);
     } catch (err) {

@@ -185,7 +185,8 @@ export function wirePlots(root, widget, described, onCursor) {
     const layers = layersOf(event);
     // Scrolling the page over a plot stays scrolling: the wheel zooms a plot that has focus,
     // or with Ctrl held (a trackpad's pinch arrives as Ctrl+wheel).
-    if (!layers || !(event.ctrlKey || document.activeElement === layers)) return;
+    // (The focus is read where the plot lives: the page, or an inline widget's shadow root.)
+    if (!layers || !(event.ctrlKey || layers.getRootNode().activeElement === layers)) return;
     event.preventDefault();
     const p = where(layers, event);
     if (event.shiftKey || Math.abs(event.deltaX) > Math.abs(event.deltaY)) {

@@ -30,15 +30,16 @@ export function menuChoices(root) {
 
 /**
  * Shows the parts of a link that were ignored, with why, at the top of `root` (a widget).
- * `ignored` is [{ name, value, reason }]; nothing is shown when it is empty.
+ * `ignored` is [{ name, value, reason }]; nothing is shown when it is empty. `where` says what
+ * held them ("in the link", or "of this element" for an inline widget's attributes).
  */
-export function showIgnored(root, ignored) {
+export function showIgnored(root, ignored, where = "in the link") {
   root.querySelector(".url-note")?.remove();
   if (!ignored.length) return;
   const list = el("ul", {}, ignored.map((item) => el("li", { "data-ignored": item.name, text: describeIgnored(item) })));
   const close = el("button", { type: "button", class: "url-note-close", text: "Dismiss" });
   const note = el("div", { class: "url-note", role: "status" }, [
-    el("p", { text: ignored.length === 1 ? "One setting in the link was ignored:" : `${ignored.length} settings in the link were ignored:` }),
+    el("p", { text: ignored.length === 1 ? `One setting ${where} was ignored:` : `${ignored.length} settings ${where} were ignored:` }),
     list, close,
   ]);
   close.addEventListener("click", () => note.remove());
