@@ -92,7 +92,7 @@ fn readout(state: &JsValue, run: usize, name: &str) -> String {
 
 #[wasm_bindgen_test]
 fn every_chapter_builds_and_draws_its_scene_and_plots() {
-    for (chapter, plots) in [("intro", 4), ("1", 5), ("2", 7), ("3", 7), ("closing", 3)] {
+    for (chapter, plots) in [("intro", 5), ("1", 6), ("2", 8), ("3", 8), ("closing", 4)] {
         let root = root();
         let mut widget = Widget::new(chapter, root.clone()).expect("widget");
         widget.frame(0.0).expect("first frame");
@@ -117,6 +117,30 @@ fn every_chapter_builds_and_draws_its_scene_and_plots() {
             );
         }
     }
+}
+
+#[wasm_bindgen_test]
+fn the_graph_takes_its_axes_from_a_link_and_the_snapshot_carries_them() {
+    let mut widget = Widget::new("2", root()).expect("widget");
+    assert_eq!(
+        widget.xy_value(),
+        "",
+        "the chapter's own axes: nothing in the link"
+    );
+    assert!(widget.snapshot().contains("\"xy\":[\"x1\",\"delay1\"]"));
+    assert_eq!(widget.set_xy("x1,p1").length(), 0);
+    assert_eq!(widget.xy_value(), "x1,p1");
+    assert!(widget.snapshot().contains("\"xy\":[\"x1\",\"p1\"]"));
+    let left = widget.set_xy("tau,zz");
+    assert_eq!(left.length(), 1);
+    let pair = js_sys::Array::from(&left.get(0));
+    assert_eq!(pair.get(0).as_string().as_deref(), Some("zz"));
+    assert_eq!(
+        widget.xy_value(),
+        "tau,p1",
+        "the known name is taken, the other axis stays"
+    );
+    widget.frame(0.0).expect("a frame with the graph");
 }
 
 #[wasm_bindgen_test]
