@@ -78,6 +78,24 @@ test('two inline widgets from another origin run, share one wasm and keep their 
   assert.notEqual(state.border, '9px');
   assert.match(state.note, /One setting of this element was ignored:.*start speed v₁ must be .* not 2\./, 'a speed of 2 is refused and listed');
   assert.deepEqual(state.blank, [], 'every canvas drawn');
+  // Issue 12, point 5: a preset's figure is computed a slice per frame in an inline widget too
+  // (no Worker): still computing, with the page's frames going on, 20 frames after the click
+  // (figure 2.2 takes seconds), and no task as long as those frames took (the longest is
+  // reported; the longtasks benchmark measures them on a quiet machine).
+  const work = await page.evaluate(async () => {
+    const one = document.getElementById('one');
+    const tasks = [];
+    new PerformanceObserver((list) => tasks.push(...list.getEntries().map((e) => e.duration))).observe({ type: 'longtask' });
+    const start = performance.now();
+    one.shadowRoot.querySelector('.presets button').click();
+    const sliced = one.widget.computing();
+    let frames = 0;
+    await new Promise((done) => { const wait = () => (one.widget.computing() && frames < 20 ? (frames++, requestAnimationFrame(wait)) : done()); wait(); });
+    return { sliced, frames, still: one.widget.computing(), total: performance.now() - start, longest: Math.max(0, ...tasks) };
+  });
+  assert.ok(work.sliced && work.still && work.frames === 20, JSON.stringify(work));
+  assert.ok(work.longest < work.total, JSON.stringify(work));
+  console.log(`inline preset: ${work.frames} frames in ${work.total.toFixed(0)} ms, longest task ${work.longest.toFixed(0)} ms`);
   await page.screenshot({ path: `${SCREENSHOTS}/inline-1366.png`, fullPage: true });
   await page.setViewportSize({ width: 390, height: 844 });
   await page.waitForTimeout(300);
