@@ -1,6 +1,7 @@
 //! Browser tests of setting a release by hand (issue 11, points 1, 6 and 7): the widget maps
 //! scene pixels to positions and speeds and back (`scene_px_of`, a drag to that pixel sets
-//! the value) at a phone's and two desktop widths, for mass 1, mass 2 and a speed arrow; a drag
+//! the value) at a phone's and two desktop widths, for mass 1, mass 2 and a speed arrow, and at
+//! pixel ratios 1, 1.5, 2 and 3 (the same CSS px, a backing store scaled by the ratio); a drag
 //! past light speed stops short of it and says why; a release with nothing to move cannot be
 //! made and the last good settings stay; the keys move a handle by snap steps.
 #![cfg(target_arch = "wasm32")]
@@ -116,6 +117,66 @@ fn pixels_map_to_positions_and_back_at_several_widths() {
         );
         assert!(w.scene_px_of("mass3", 0.0).is_nan());
     }
+}
+
+/// Sets the window's devicePixelRatio (a replaceable attribute) to `dpr`.
+fn set_pixel_ratio(dpr: f64) {
+    let window = web_sys::window().expect("a window");
+    js_sys::Reflect::set(&window, &"devicePixelRatio".into(), &dpr.into()).expect("replaced");
+    assert_eq!(window.device_pixel_ratio(), dpr);
+}
+
+#[wasm_bindgen_test]
+fn pixels_map_to_positions_and_back_at_several_pixel_ratios() {
+    // The map is in CSS px: at every ratio a value is drawn at the same CSS px, a drag to that
+    // px sets that value, and the canvas's backing store is its CSS size times the ratio.
+    for width in [390, 1340] {
+        let mut drawn_at: Option<(f64, f64)> = None;
+        for dpr in [1.0, 1.5, 2.0, 3.0] {
+            set_pixel_ratio(dpr);
+            let (mut w, r) = widget("2", width, "a,x2,v1,v2");
+            let canvas: web_sys::HtmlCanvasElement = r
+                .query_selector("canvas.scene")
+                .ok()
+                .flatten()
+                .and_then(|c| c.dyn_into().ok())
+                .expect("the scene");
+            let css_w = f64::from(canvas.client_width());
+            assert_eq!(
+                f64::from(canvas.width()),
+                (css_w * dpr).round(),
+                "{width} at {dpr}"
+            );
+            let px = (w.scene_px_of("mass1", 0.02), w.scene_px_of("speed1", 0.5));
+            match drawn_at {
+                None => drawn_at = Some(px),
+                Some(first) => {
+                    assert!(
+                        (px.0 - first.0).abs() < 1e-9,
+                        "{width} at {dpr}: {px:?} {first:?}"
+                    );
+                    assert!(
+                        (px.1 - first.1).abs() < 1e-9,
+                        "{width} at {dpr}: {px:?} {first:?}"
+                    );
+                }
+            }
+            assert_eq!(
+                drag(&mut w, &r, "mass1", 0.05, 0.02),
+                Ok(true),
+                "{width} at {dpr}"
+            );
+            assert_eq!(w.param("a"), "0.02", "{width} at {dpr}");
+            w.frame(1.0).expect("drawn");
+            assert_eq!(
+                drag(&mut w, &r, "speed1", 0.0, 0.5),
+                Ok(true),
+                "{width} at {dpr}"
+            );
+            assert_eq!(w.param("v1"), "0.5", "{width} at {dpr}");
+        }
+    }
+    set_pixel_ratio(1.0);
 }
 
 #[wasm_bindgen_test]
