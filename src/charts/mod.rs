@@ -102,7 +102,7 @@ pub use range::{
 pub use reduce::{reduce_to_columns, reduce_xy, ColumnReducer};
 pub use render::{draw, draw_axes, draw_series, to_svg, to_svg_with, Frame};
 pub use spacetime::{light_signals, spacetime, LightSignal};
-pub use theme::{contrast_ratio, css, Theme, OKABE_ITO, THEMES};
+pub use theme::{contrast_ratio, css, Theme, GHOST_COLOUR, OKABE_ITO, THEMES};
 pub use ticks::{
     candidate_steps, compact_ticks_for_step, labelable, nice_ticks, tick_count, ticks_for_step,
     AxisTicks, Step, RESOLVABLE,

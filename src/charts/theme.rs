@@ -191,11 +191,26 @@ impl Theme {
         }
     }
 
-    /// The palette colour for a series colour index.
+    /// The palette colour for a series colour index; [`GHOST_COLOUR`] is the kept runs'
+    /// grey, between the reference lines' colour and the background.
     pub fn colour(&self, index: usize) -> RGBColor {
+        if index == GHOST_COLOUR {
+            return self.ghost();
+        }
         self.palette[index % self.palette.len()]
     }
+
+    /// The grey kept runs are drawn in: the reference colour half way to the
+    /// background, so a ghost reads as behind the live runs in every theme.
+    pub fn ghost(&self) -> RGBColor {
+        let mix = |a: u8, b: u8| ((u16::from(a) + u16::from(b)) / 2) as u8;
+        let (r, b) = (self.reference, self.background);
+        RGBColor(mix(r.0, b.0), mix(r.1, b.1), mix(r.2, b.2))
+    }
 }
+
+/// The series colour index of a kept run (a ghost): drawn grey, whatever the palette.
+pub const GHOST_COLOUR: usize = 1 << 16;
 
 /// The themes' names, as a link asks for them (`&theme=dark`).
 pub const THEMES: [&str; 3] = ["light", "dark", "projector"];

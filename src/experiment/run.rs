@@ -145,6 +145,28 @@ impl Run {
         }
     }
 
+    /// A still copy of what this run has recorded, to show beside later runs (a kept run):
+    /// the same spec and a copy of its trace (its rows only, so no more bytes than the trace
+    /// holds), labelled `label` and drawn as the main run is (not as a comparison), with a
+    /// simulation at the release that is never advanced. Its events and the error that
+    /// stopped it (if one did) are not copied: the copy is a recording to compare with, not a
+    /// run to replay.
+    pub fn recorded_copy(&self, label: impl Into<String>) -> Result<Run, SpringsError> {
+        let spec = RunSpec {
+            label: label.into(),
+            comparison: false,
+            ..self.spec.clone()
+        };
+        Ok(Run {
+            sim: Simulation::new(&spec.params)?,
+            spec,
+            trace: self.trace.clone(),
+            every: 0,
+            since_row: 0,
+            stopped: None,
+        })
+    }
+
     /// What the run is.
     pub fn spec(&self) -> &RunSpec {
         &self.spec

@@ -57,6 +57,21 @@ pub fn fit_bounds(fig: &Figure, clipped: Option<usize>) -> Option<AxisRange> {
 
 /// The figure of one panel of a plot of `kind` showing `picks`.
 pub fn panel_figure(kind: PlotKind, picks: &[Pick], view: &View, ask: &PanelAsk) -> PanelFigure {
+    figure_with(kind, picks, picks.len(), view, ask, |_| {})
+}
+
+/// The figure of one panel showing `all`, of which the first `live` are the runs shown (the
+/// others, kept runs, are set apart by `apart` before the axes choose a run to clip: see
+/// `ghosts::ghosted_figure`). Titled and styled after the live runs.
+pub fn figure_with(
+    kind: PlotKind,
+    all: &[Pick],
+    live: usize,
+    view: &View,
+    ask: &PanelAsk,
+    apart: fn(&mut Figure),
+) -> PanelFigure {
+    let picks = &all[..live.min(all.len())];
     let zoom = ask.zoom_x.filter(|_| kind.is_time_plot());
     // A zoom is in the units shown; the window it asks of the runs is in τ.
     let per_tau = ask.units.factor(Dimension::Time);
@@ -68,7 +83,8 @@ pub fn panel_figure(kind: PlotKind, picks: &[Pick], view: &View, ask: &PanelAsk)
         },
         None => *view,
     };
-    let mut fig = build(kind, picks, &window, ask.options);
+    let mut fig = build(kind, all, &window, ask.options);
+    apart(&mut fig);
     in_units(&mut fig, kind, ask.options.xy, &ask.units);
     if let Some(z) = zoom {
         fig.x_range = Some(z);
