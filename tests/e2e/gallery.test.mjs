@@ -127,10 +127,17 @@ test('gallery: every chapter and preset, run to its end, desktop and phone, ligh
       return url.startsWith(site.origin) || url.startsWith('data:') || url.startsWith('blob:') ? route.continue() : route.abort();
     });
     const page = await newPage(context, problems);
-    for (const scheme of schemes) {
-      await page.emulateMedia({ colorScheme: scheme });
-      for (const state of list) {
-        await show(page, state);
+    for (const state of list) {
+      // Each state is computed once per screen and pictured in every scheme: the page follows
+      // a change of the preference live (www/theme.js), so the later schemes also check that
+      // every canvas is redrawn in the new theme.
+      await page.emulateMedia({ colorScheme: schemes[0] });
+      await show(page, state);
+      for (const [i, scheme] of schemes.entries()) {
+        if (i > 0) {
+          await page.emulateMedia({ colorScheme: scheme });
+          await page.evaluate(() => new Promise((ok) => requestAnimationFrame(() => requestAnimationFrame(ok))));
+        }
         await page.screenshot({ path: `${GALLERY}/${state.slug}-${screen.name}-${scheme}.png`, fullPage: true });
         taken += 1;
       }
