@@ -54,7 +54,7 @@ fn figure_one_one() -> (Widget, HtmlElement) {
     w.load_preset("fig1.1").expect("preset");
     computed(&mut w);
     w.set_playing(false);
-    w.frame(0.0).expect("drawn");
+    settled(&mut w); // (a frame redraws the axes of as many plots as it has time for)
     (w, root)
 }
 
@@ -245,4 +245,104 @@ fn runs_are_shown_and_hidden_and_split_into_panels() {
         legend.get_attribute("aria-pressed").as_deref(),
         Some("false")
     );
+}
+
+/// Frames at one instant until no plot waits for a redraw a busy frame left for later;
+/// returns how many it took.
+fn settled(w: &mut Widget) -> usize {
+    for frames in 1..=100 {
+        w.frame(1000.0).expect("frame");
+        if w.plots_waiting() == 0 {
+            return frames;
+        }
+    }
+    panic!("plots still waiting after 100 frames");
+}
+
+/// Every canvas of the plots, in page order, as its pixels.
+fn plot_pixels(root: &HtmlElement) -> Vec<Vec<u8>> {
+    let list = root.query_selector_all(".plots canvas").expect("query");
+    (0..list.length())
+        .filter_map(|i| list.item(i)?.dyn_into::<web_sys::HtmlCanvasElement>().ok())
+        .map(|c| {
+            let ctx: web_sys::CanvasRenderingContext2d = c
+                .get_context("2d")
+                .ok()
+                .flatten()
+                .and_then(|x| x.dyn_into().ok())
+                .expect("2d context");
+            let (w, h) = (f64::from(c.width()), f64::from(c.height()));
+            ctx.get_image_data(0.0, 0.0, w, h)
+                .expect("pixels")
+                .data()
+                .to_vec()
+        })
+        .collect()
+}
+
+/// A widget on figure 1.1, computed, paused.
+fn figure_one_one_paused(root: &HtmlElement) -> Widget {
+    let mut w = Widget::new("1", root.clone()).expect("widget");
+    w.load_preset("fig1.1").expect("preset");
+    computed(&mut w);
+    w.set_playing(false);
+    w
+}
+
+#[wasm_bindgen_test]
+fn plots_whose_axes_wait_for_later_frames_end_as_a_fresh_draw() {
+    let page = root();
+    let mut w = figure_one_one_paused(&page);
+    let plots = page
+        .query_selector_all("[data-plot-index]")
+        .expect("query")
+        .length() as usize;
+    assert!(plots >= 3, "{plots} plots");
+    settled(&mut w);
+    let fresh = plot_pixels(&page);
+    // A theme change redraws every plot's axes, as many a frame as the frame has time for.
+    w.set_theme("dark").expect("dark");
+    assert!(settled(&mut w) <= plots, "at least one plot a frame");
+    let dark = plot_pixels(&page);
+    assert_eq!(dark.len(), fresh.len());
+    assert!(
+        dark.iter().zip(&fresh).step_by(2).all(|(d, f)| d != f),
+        "every axes layer was redrawn in the dark theme"
+    );
+    w.set_theme("light").expect("light");
+    settled(&mut w);
+    assert!(
+        plot_pixels(&page) == fresh,
+        "back to light: the first drawing"
+    );
+    // A resize redraws them at the new size; back to the old size, the first drawing again.
+    let style = page.query_selector("style").ok().flatten().expect("style");
+    let wide = style.text_content().unwrap_or_default();
+    style.set_text_content(Some(&wide.replace("width: 640px", "width: 520px")));
+    settled(&mut w);
+    let narrow = plot_pixels(&page);
+    assert!(
+        narrow
+            .iter()
+            .zip(&fresh)
+            .step_by(2)
+            .all(|(n, f)| n.len() < f.len()),
+        "every axes layer was redrawn narrower"
+    );
+    style.set_text_content(Some(&wide));
+    settled(&mut w);
+    assert!(
+        plot_pixels(&page) == fresh,
+        "back to 640 px: the first drawing"
+    );
+    // A second widget drawn afresh the same way draws the same pixels.
+    let other = root();
+    let mut fresh_widget = figure_one_one_paused(&other);
+    settled(&mut fresh_widget);
+    assert!(
+        plot_pixels(&other) == fresh,
+        "a fresh widget draws the same"
+    );
+    page.remove();
+    other.remove();
 }

@@ -212,6 +212,12 @@ impl PanelView {
         Ok(Some(frame))
     }
 
+    /// Settles `pf`'s automatic ranges (see `fit_ranges`); true when drawing it would redraw
+    /// the axes. Drawing it afterwards settles nothing more.
+    pub fn axes_due(&mut self, pf: &mut PanelFigure) -> bool {
+        self.fit_ranges(&mut pf.fig, pf.clipped)
+    }
+
     /// Draws `pf` on this panel (axes only if the ranges changed), then `overlay`.
     pub fn draw(
         &mut self,

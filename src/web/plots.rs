@@ -13,6 +13,7 @@ use crate::experiment::Run;
 use super::chapter::{Chapter, PlotKind};
 use super::display_units::UnitSystem;
 use super::figures::{caption, is_history, Options};
+use super::page_clock::PageBudget;
 use super::plot_figure::{legend, panel_figure, LegendEntry, PanelAsk};
 use super::plot_nav::PlotNav;
 use super::plot_panel::{Overlay, PanelView};
@@ -29,6 +30,35 @@ pub enum Stale {
     Overlay,
     /// Everything (zoom, log scale, runs shown).
     Full,
+}
+
+/// A frame's permission to redraw axes (their text is what costs): the first plot of a frame
+/// that needs new axes may always draw them, the others while the frame's budget lasts.
+pub struct AxesBudget<'a> {
+    budget: &'a mut PageBudget,
+    drawn: bool,
+}
+
+impl<'a> AxesBudget<'a> {
+    /// No axes redrawn yet in a frame whose time is `budget`.
+    pub fn new(budget: &'a mut PageBudget) -> AxesBudget<'a> {
+        AxesBudget {
+            budget,
+            drawn: false,
+        }
+    }
+
+    /// Whether the frame has time left.
+    pub fn left(&mut self) -> bool {
+        self.budget.left()
+    }
+
+    /// Whether a plot may redraw its axes now (if so, counted as done).
+    fn may_redraw(&mut self) -> bool {
+        let may = !self.drawn || self.budget.left();
+        self.drawn |= may;
+        may
+    }
 }
 
 /// A box being dragged on a plot: its panel and two corners (CSS px of the panel).
@@ -241,10 +271,37 @@ impl PlotView {
         }
     }
 
-    /// Lays the panels out for `groups` (the run ids of each): new panels when they changed.
-    fn lay_out(&mut self, groups: Vec<Vec<usize>>) -> Result<(), JsValue> {
+    /// Lays the panels out for the runs `selection` shows, without sizing new canvases: the
+    /// widget lays out every plot before it sizes them all, so that the page is laid out once
+    /// for all the new panels, not once for each plot (a figure of three runs in panels makes
+    /// twenty-one at once).
+    pub fn prepare(&mut self, runs: &[Run], selection: &Selection) -> Result<(), JsValue> {
+        let groups = selection.panels(self.kind, runs);
+        self.lay_out(
+            groups
+                .iter()
+                .map(|g| g.iter().map(|p| p.id).collect())
+                .collect(),
+        )
+        .map(|_| ())
+    }
+
+    /// Lays the panels out for `groups` (the run ids of each): new panels when their number
+    /// changed (true then; they are sized at the next fit).
+    fn lay_out(&mut self, groups: Vec<Vec<usize>>) -> Result<bool, JsValue> {
         if groups == self.ids && !self.panels.is_empty() {
-            return Ok(());
+            return Ok(false);
+        }
+        if groups.len() == self.panels.len() {
+            // As many panels as before (a run shown or hidden, overlaid): the panels stay,
+            // showing their last picture until their turn to redraw comes, their ranges and
+            // box zoom forgotten as a new panel's would be.
+            for p in &mut self.panels {
+                p.reset_ranges();
+                p.zoom_y = None;
+            }
+            self.ids = groups;
+            return Ok(false);
         }
         for p in self.panels.drain(..) {
             p.remove();
@@ -271,10 +328,7 @@ impl PlotView {
             figure.set_class_name(if several { "plot panelled" } else { "plot" });
         }
         self.ids = groups;
-        for p in &mut self.panels {
-            p.fit();
-        }
-        Ok(())
+        Ok(true)
     }
 
     /// What panel `i` draws over its series.
@@ -295,49 +349,65 @@ impl PlotView {
     }
 
     /// Redraws the plot for the runs as `view` shows them, at frame time `now_ms`, in `theme`.
+    /// When a panel's axes must be redrawn (the text is what costs), `axes` is asked first:
+    /// if the frame has no time left for them, that panel keeps what it showed and the plot
+    /// is marked for a full redraw at the next frame. Returns whether it drew every panel.
     pub fn draw(
         &mut self,
         runs: &[Run],
         view: &View,
         selection: &Selection,
-        now_ms: f64,
-        theme: &Theme,
-    ) -> Result<(), JsValue> {
-        self.drawn_ms = now_ms;
-        self.stale = Stale::No;
+        (now_ms, theme): (f64, &Theme),
+        axes: &mut AxesBudget,
+    ) -> Result<bool, JsValue> {
         let groups = selection.panels(self.kind, runs);
-        self.lay_out(
+        if self.lay_out(
             groups
                 .iter()
                 .map(|g| g.iter().map(|p| p.id).collect())
                 .collect(),
-        )?;
+        )? {
+            self.fit(); // (drawn without the widget's frame having laid it out first)
+        }
         let asks = self.asks();
+        self.drawn_ms = now_ms;
+        self.stale = Stale::No;
+        let mut drew = true;
         for (i, picks) in groups.iter().enumerate() {
+            let mut pf = panel_figure(self.kind, picks, view, &asks[i]);
+            if self.panels[i].axes_due(&mut pf) && !axes.may_redraw() {
+                drew = false; // this panel keeps its picture until the next frame
+                continue;
+            }
             let scaled = theme.clone().with_scale(self.panels[i].dpr());
-            let pf = panel_figure(self.kind, picks, view, &asks[i]);
             let overlay = self.overlay(i);
             self.panels[i].draw(pf, &scaled, &overlay)?;
+        }
+        if !drew {
+            self.mark(Stale::Full);
         }
         let figs: Vec<&Figure> = self.panels.iter().filter_map(|p| p.last.as_ref()).collect();
         let clipped = self.panels.first().and_then(|p| p.clipped);
         let entries = legend(&figs, runs, selection, clipped);
         self.show_legend(&entries, theme)?;
-        self.show_tools()
+        self.show_tools()?;
+        Ok(drew)
     }
 
-    /// Redraws what is stale: everything, or only the series layers from the last figures.
+    /// Redraws what is stale: everything (asking `axes` as [`PlotView::draw`] does), or only the series layers from the last figures.
     pub fn refresh(
         &mut self,
         runs: &[Run],
         view: &View,
         selection: &Selection,
-        now_ms: f64,
-        theme: &Theme,
+        (now_ms, theme): (f64, &Theme),
+        axes: &mut AxesBudget,
     ) -> Result<(), JsValue> {
         match self.stale {
             Stale::No => Ok(()),
-            Stale::Full => self.draw(runs, view, selection, now_ms, theme),
+            Stale::Full => self
+                .draw(runs, view, selection, (now_ms, theme), axes)
+                .map(|_| ()),
             Stale::Overlay => {
                 self.stale = Stale::No;
                 for i in 0..self.panels.len() {

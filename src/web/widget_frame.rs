@@ -8,7 +8,7 @@ use wasm_bindgen::prelude::*;
 
 use super::frame_budget::COMPUTE_MS;
 use super::page_clock::{budget_left, page_clock, PageBudget};
-use super::plots::Stale;
+use super::plots::{AxesBudget, Stale};
 use super::widget::Widget;
 
 /// Readouts and events refresh at most this often while playing (ms); the cursor, every frame.
@@ -21,6 +21,18 @@ const HISTORY_MS: f64 = 500.0;
 /// where it has got and says so. A run past light speed under the adaptive method can be
 /// slow (its retarded times are searched for over a long lookback): figure 2.2's run (c).
 const FIGURE_WORK_MS: f64 = 6000.0;
+
+#[wasm_bindgen]
+impl Widget {
+    /// How many plots wait for a full redraw that a busy frame left for later (0 once every
+    /// plot shows what the widget holds): for tests and benchmarks, which frame until it is 0.
+    pub fn plots_waiting(&self) -> usize {
+        self.plots
+            .iter()
+            .filter(|p| p.stale() == Stale::Full)
+            .count()
+    }
+}
 
 impl Widget {
     /// A slice of the figure being computed, if one is; true if it computed anything (once it
@@ -50,8 +62,12 @@ impl Widget {
     ) -> Result<(), JsValue> {
         let view = self.runner.view();
         let mut first = true;
-        for plot in self.plots.iter_mut().filter(|p| p.stale() != Stale::No) {
-            if !(first || budget.left()) {
+        let mut axes = AxesBudget::new(budget);
+        for plot in self.plots.iter_mut() {
+            if plot.stale() == Stale::No {
+                continue;
+            }
+            if !(first || axes.left()) {
                 break;
             }
             first = false;
@@ -59,8 +75,8 @@ impl Widget {
                 self.runner.runs(),
                 &view,
                 &self.selection,
-                now_ms,
-                &self.theme,
+                (now_ms, &self.theme),
+                &mut axes,
             )?;
         }
         Ok(())
@@ -69,7 +85,11 @@ impl Widget {
     /// Paused, or something changed: draws everything, except that plots of the whole
     /// recording (the costly ones: analyses, long series) after the first wait for the next
     /// frames once the budget is spent. Playing or computing: every plot of the present, and
-    /// the stalest plot of the whole recording if it is due.
+    /// the stalest plot of the whole recording if it is due. Either way, a plot whose axes
+    /// must be redrawn (their text is what costs) waits, showing what it showed, once the
+    /// frame's budget is spent and some plot's axes were redrawn in it: a figure just computed
+    /// (every panel with new axes) appears over a few frames instead of freezing the page in
+    /// one.
     pub(super) fn draw_frame(
         &mut self,
         now_ms: f64,
@@ -94,19 +114,26 @@ impl Widget {
             &self.units,
         )?;
         let mut history_drawn = false;
-        for (i, plot) in self.plots.iter_mut().enumerate() {
+        let mut axes = AxesBudget::new(budget);
+        // From the first plot left waiting by an earlier frame, round the page: it redraws
+        // its axes first, so every waiting plot gets its turn.
+        let n = self.plots.len();
+        let start = self.plots.iter().position(|p| p.stale() == Stale::Full);
+        for i in (0..n).map(|k| (k + start.unwrap_or(0)) % n) {
+            let plot = &mut self.plots[i];
             let history = plot.is_history();
             let due = all || stalest == Some(i) || plot.stale() == Stale::Full;
-            if history && due && history_drawn && !budget.left() {
+            if history && due && history_drawn && !axes.left() {
                 plot.mark(Stale::Full);
                 continue;
             }
             history_drawn |= history && due;
             let runs = self.runner.runs();
+            let at = (now_ms, &self.theme);
             if due || !history {
-                plot.draw(runs, &view, &self.selection, now_ms, &self.theme)?;
+                plot.draw(runs, &view, &self.selection, at, &mut axes)?;
             } else {
-                plot.refresh(runs, &view, &self.selection, now_ms, &self.theme)?;
+                plot.refresh(runs, &view, &self.selection, at, &mut axes)?;
             }
         }
         if all || now_ms - self.last_readout_ms >= READOUT_MS {

@@ -41,8 +41,22 @@ try {
     const start = performance.now();
     for (let done = 0; done < recorded; done += 50_000) w.advance(50_000);
     const advanceMs = performance.now() - start;
+    // A preset's figure is computed a slice a frame (issue 12): those frames are timed on
+    // their own (a slice of the computation and the drawing of what it has reached), and the
+    // playback through the recording once it is computed.
+    const computing = [];
+    for (let k = 0; w.computing(); k += 1) {
+      const t0 = performance.now();
+      w.frame(0);
+      computing.push(performance.now() - t0);
+    }
+    computing.sort((a, b) => a - b);
+    // Every plot drawn (a frame redraws the axes of as many plots as its budget allows).
+    for (let k = 0; k < 100; k += 1) {
+      w.frame(0);
+      if (w.plots_waiting() === 0) break;
+    }
     const widths = [...document.querySelectorAll(`[data-chapter="${chapter}"] .plots canvas.axes`)].map((c) => c.clientWidth);
-    w.frame(0); // draws every plot (and lays out the panels) once
     // Everything on: the log scale where offered, a crosshair on every time plot (in the
     // middle of its first panel), the position plot zoomed in by half.
     const figures = [...document.querySelectorAll(`[data-chapter="${chapter}"] figure[data-plot-index]`)];
@@ -68,7 +82,11 @@ try {
     w.set_playing(false);
     times.sort((a, b) => a - b);
     const q = (p) => times[Math.min(times.length - 1, Math.floor(p * times.length))];
-    return { advanceMs, steps: w.head_steps(), runs: w.run_count(), panels, widths, p50: q(0.5), p95: q(0.95), max: times[times.length - 1] };
+    const cq = (p) => computing[Math.min(computing.length - 1, Math.floor(p * computing.length))] ?? 0;
+    return {
+      advanceMs, steps: w.head_steps(), runs: w.run_count(), panels, widths, p50: q(0.5), p95: q(0.95), max: times[times.length - 1],
+      computing: { frames: computing.length, p50: cq(0.5), p95: cq(0.95), max: cq(1) },
+    };
   }, { chapter, preset, recorded, frames: FRAMES });
   {
     const { page, context } = await open(BUSY);
@@ -81,6 +99,8 @@ try {
   {
     const { page, context } = await open('2');
     const result = await frameTimes(page, { chapter: '2', preset: 'fig2.2', recorded: 0 });
+    const c = result.computing;
+    console.log(`figure 2.2 computed a slice a frame: ${c.frames} frames, each a slice of computing (web::frame_budget) and the drawing of what it reached: median ${c.p50.toFixed(2)} ms, p95 ${c.p95.toFixed(2)} ms, max ${c.max.toFixed(2)} ms`);
     console.log(`figure 2.2 in panels (${result.runs} runs, ${result.panels} panels, ${result.steps} steps each, playing through the recording; crosshairs, log scales and a zoom on)`);
     console.log(`  per-frame script time over ${FRAMES} frames: median ${result.p50.toFixed(2)} ms, p95 ${result.p95.toFixed(2)} ms, max ${result.max.toFixed(2)} ms (target p95 < 8 ms)`);
     await context.close();
