@@ -29,6 +29,8 @@ function contrast(a, b) {
  * the computed text and background colours of elements that carry text. */
 async function look(page, chapter) {
   await page.waitForTimeout(300); // a frame or two after a change
+  // A frame redraws the axes of as many plots as it has time for: the others come after.
+  await page.waitForFunction((c) => window.relativisticSprings.widget(c).plots_waiting() === 0, chapter, { polling: 'raf' });
   return page.evaluate((c) => {
     const root = document.querySelector(`[data-widget="${c}"]`);
     const pixel = (canvas) => {

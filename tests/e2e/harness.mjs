@@ -64,9 +64,15 @@ export async function waitReady(page, timeout = 20000) {
   await page.waitForSelector('body[data-ready]', { timeout });
 }
 
-/** Waits until chapter `id`'s widget has computed its figure (a slice a frame, issue 12). */
+/**
+ * Waits until chapter `id`'s widget has computed its figure (a slice a frame, issue 12) and
+ * drawn every plot of it (a frame redraws the axes of as many plots as it has time for).
+ */
 export async function waitComputed(page, id, timeout = 60000) {
-  await page.waitForFunction((c) => !window.relativisticSprings.widget(c).computing(), id, { timeout, polling: 'raf' });
+  await page.waitForFunction((c) => {
+    const w = window.relativisticSprings.widget(c);
+    return !w.computing() && w.plots_waiting() === 0;
+  }, id, { timeout, polling: 'raf' });
 }
 
 /**

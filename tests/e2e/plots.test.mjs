@@ -31,17 +31,17 @@ async function open(query, id, kind) {
   return { page, problems, context };
 }
 
-/** [lo, hi] of an axis the first panel of plot `kind` drew. */
+/** [lo, hi] of an axis the first panel of plot `kind` drew (null while a new panel waits for its first drawing). */
 async function range(page, id, kind, axis = 'x', panel = 0) {
   const text = await page.getAttribute(`${plot(id, kind)} .layers[data-panel="${panel}"] canvas.axes`, `data-${axis}-range`);
-  return text.split(',').map(Number);
+  return text?.split(',').map(Number) ?? null;
 }
 
-/** Waits until `read()` differs from `before` (the next frame redrew), and returns it. */
+/** Waits until `read()` differs from `before` (a frame redrew it), and returns it. */
 async function changed(page, read, before, what) {
   for (let i = 0; i < 60; i += 1) {
     const now = await read();
-    if (JSON.stringify(now) !== JSON.stringify(before)) return now;
+    if (now !== null && JSON.stringify(now) !== JSON.stringify(before)) return now;
     await page.waitForTimeout(50);
   }
   assert.fail(`${what} did not change from ${JSON.stringify(before)}`);

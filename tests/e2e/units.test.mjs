@@ -16,6 +16,8 @@ const C = 299792458; // m/s, the SI value
 /** The readouts, the position plot's axis titles and the scene's scale bar of `chapter`. */
 async function shown(page, chapter) {
   await page.waitForTimeout(300); // a frame or two after a change
+  // A frame redraws the axes of as many plots as it has time for: the others come after.
+  await page.waitForFunction((c) => window.relativisticSprings.widget(c).plots_waiting() === 0, chapter, { polling: 'raf' });
   return page.evaluate((c) => {
     const root = document.querySelector(`[data-widget="${c}"]`);
     const readout = (name) => root.querySelector(`[data-readout="${name}"]`).textContent;
