@@ -271,23 +271,8 @@ impl PlotView {
         }
     }
 
-    /// Lays the panels out for the runs `selection` shows, without sizing new canvases: the
-    /// widget lays out every plot before it sizes them all, so that the page is laid out once
-    /// for all the new panels, not once for each plot (a figure of three runs in panels makes
-    /// twenty-one at once).
-    pub fn prepare(&mut self, runs: &[Run], selection: &Selection) -> Result<(), JsValue> {
-        let groups = selection.panels(self.kind, runs);
-        self.lay_out(
-            groups
-                .iter()
-                .map(|g| g.iter().map(|p| p.id).collect())
-                .collect(),
-        )
-        .map(|_| ())
-    }
-
     /// Lays the panels out for `groups` (the run ids of each): new panels when their number
-    /// changed (true then; they are sized at the next fit).
+    /// changed (true then: the caller sizes them).
     fn lay_out(&mut self, groups: Vec<Vec<usize>>) -> Result<bool, JsValue> {
         if groups == self.ids && !self.panels.is_empty() {
             return Ok(false);
@@ -367,7 +352,7 @@ impl PlotView {
                 .map(|g| g.iter().map(|p| p.id).collect())
                 .collect(),
         )? {
-            self.fit(); // (drawn without the widget's frame having laid it out first)
+            self.fit(); // new canvases, sized before they are drawn on
         }
         let asks = self.asks();
         self.drawn_ms = now_ms;

@@ -120,9 +120,6 @@ impl Widget {
                 .frame_within(now_ms, self.settings.speed, &mut budget_left(COMPUTE_MS))
                 || moved;
         let mut budget: PageBudget = Budget::new(page_clock, DRAW_MS);
-        for plot in &mut self.plots {
-            plot.prepare(self.runner.runs(), &self.selection)?;
-        }
         let resized = self.scene.fit() | self.plots.iter_mut().fold(false, |r, p| p.fit() | r);
         if !(moved || resized || self.dirty) {
             return self.redraw_stale(now_ms, &mut budget);
