@@ -12,8 +12,9 @@ wasm-bindgen --target web --no-typescript --out-dir target/wasm-bindgen \
 
 mkdir -p dist/pkg
 cp target/wasm-bindgen/$crate.js dist/pkg/
-# -Oz: 2.1 KB less gzipped than -O3 on the opt-level z build (BENCHMARKS.md, "Why the wasm is built for size").
-node_modules/binaryen/bin/wasm-opt -Oz \
+# -Oz: 2.1 KB less gzipped than -O3 on the opt-level z build (BENCHMARKS.md, "Why the wasm is built for size");
+# --converge repeats the passes until the module stops shrinking (about 0.6 KB more).
+node_modules/binaryen/bin/wasm-opt -Oz --converge \
   --enable-bulk-memory --enable-nontrapping-float-to-int --enable-reference-types \
   --enable-sign-ext --enable-mutable-globals \
   "target/wasm-bindgen/${crate}_bg.wasm" -o "dist/pkg/${crate}_bg.wasm"

@@ -87,3 +87,10 @@ pub use widget::Widget;
 pub fn start() {
     panic::install();
 }
+
+/// The page's allocator: talc instead of Rust's default dlmalloc, 3.2 KB less of the gzipped
+/// wasm (with realloc-in-place left out: a growing Vec copies, as it does across dlmalloc's
+/// chunks anyway); BENCHMARKS.md, "Why the wasm is built for size".
+#[cfg(all(target_arch = "wasm32", not(target_feature = "atomics")))]
+#[global_allocator]
+static ALLOCATOR: talc::wasm::WasmDynamicTalc = talc::wasm::new_wasm_dynamic_allocator();
