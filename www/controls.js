@@ -4,8 +4,9 @@
 // of them. Every value goes to the widget as the string the reader typed; the widget validates
 // it and either takes it or returns an error whose message is shown beside the control.
 // Everything a control shows (the play button's label, the scrub thumb, each field's value,
-// the presets, the note, the readouts, the events) is drawn by render() from the widget's one
+// the presets, the note, the kept runs, the readouts, the events) is drawn by render() from the widget's one
 // snapshot (widget.snapshot(), JSON), so no control keeps a state of its own.
+import { keptAction, renderKept } from "./kept.js";
 import { renderEvents, renderReadouts } from "./readouts.js";
 
 function el(tag, attrs = {}, children = []) {
@@ -174,6 +175,7 @@ export function render(root, widget, force = false) {
   if (state.drag) showError(root, state.drag.setting, state.drag.message, !state.drag.releasable);
   renderPresets(root, state);
   setText(root.querySelector('[data-show="note"]'), state.note);
+  renderKept(root.querySelector(".kept"), state);
   renderReadouts(root.querySelector(".readouts"), state);
   renderEvents(root.querySelector(".events"), state);
   root.dispatchEvent(new CustomEvent("snapshot", { detail: state }));
@@ -205,6 +207,7 @@ export function wireControls(root, widget, onChange) {
       widget.load_preset_with(button.dataset.preset, button.dataset.method);
       clearErrors(root);
     } else if (button.dataset.seek) widget.seek(Number(button.dataset.seek));
+    else if (button.dataset.kept) keptAction(root, widget, button);
     else return;
     done();
   });

@@ -65,7 +65,7 @@ async function offer(bar, field, text, what) {
   say(bar, copied ? `${what} copied to the clipboard.` : `Select and copy the ${what.toLowerCase()} below.`);
 }
 
-/** The menu of runs to export: exactly the runs shown, refilled whenever they change. */
+/** The menu of runs to export: the runs shown then the kept runs, refilled whenever they change. */
 function runPicker() {
   return el("select", { "data-share": "run", "aria-label": "Run to export as CSV" });
 }
@@ -173,8 +173,8 @@ export function attachShare(root, widget, chapter, current, embedded, page) {
   const picker = runPicker();
   bar.querySelector('[data-share="csv"]').before(picker);
   fillPicker(picker, widget.export_run_labels());
-  // The widget's snapshot names the runs shown (controls.js render announces each new one).
-  root.addEventListener("snapshot", (event) => fillPicker(picker, event.detail.runs.map((r) => r.label)));
+  // The widget's snapshot names the runs shown and the kept runs after them (the CSV's order).
+  root.addEventListener("snapshot", (event) => fillPicker(picker, [...event.detail.runs, ...event.detail.kept].map((r) => r.label)));
   const controls = root.querySelector(".controls");
   if (controls) controls.after(bar);
   else root.append(bar);

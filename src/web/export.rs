@@ -19,7 +19,9 @@ use crate::csv::{chain_trace_csv, sample_columns, trace_csv};
 use super::chapter::PlotKind;
 #[cfg(test)]
 use super::display_units::UnitSystem;
-use super::plot_figure::{panel_figure, PanelAsk};
+use super::ghosts::ghosted_figure;
+use super::kept_runs::KeptRuns;
+use super::plot_figure::PanelAsk;
 use super::runner::View;
 use super::selection::Pick;
 use crate::experiment::Run;
@@ -85,8 +87,14 @@ fn reduce_for_print(fig: &mut Figure, width: u32) {
 
 /// A panel's figure as the page shows it, ready for print: its clipped run (if any) set aside,
 /// with the y axis fitted to the others and the run marked where it leaves the plot.
-fn print_figure(kind: PlotKind, picks: &[Pick], view: &View, ask: &PanelAsk, width: u32) -> Figure {
-    let pf = panel_figure(kind, picks, view, ask);
+fn print_figure(
+    kind: PlotKind,
+    picks: &[Pick],
+    shown: &Shown,
+    ask: &PanelAsk,
+    width: u32,
+) -> Figure {
+    let pf = ghosted_figure(kind, picks, shown.kept, shown.view, ask);
     let bounds = pf.clipped.and_then(|_| pf.fit_bounds());
     let mut fig = pf.fig;
     if let (Some(run), Some((lo, hi))) = (pf.clipped, bounds) {
@@ -114,6 +122,8 @@ pub struct Shown<'a> {
     pub view: &'a View,
     /// What each panel is asked to show.
     pub asks: &'a [PanelAsk],
+    /// The kept runs, drawn as ghosts in every panel (`ghosts.rs`), if any.
+    pub kept: Option<&'a KeptRuns>,
 }
 
 /// Draws plot `kind` as `shown` on `root` (any backend, `width` device px wide), in `theme`.
@@ -133,11 +143,7 @@ pub fn draw_plot<DB: DrawingBackend>(
     let each = width / count as u32;
     for (i, (picks, area)) in shown.panels.iter().zip(&areas).enumerate() {
         let ask = shown.asks.get(i).copied().unwrap_or_default();
-        draw(
-            &print_figure(kind, picks, shown.view, &ask, each),
-            area,
-            theme,
-        )?;
+        draw(&print_figure(kind, picks, &shown, &ask, each), area, theme)?;
     }
     root.present().map_err(backend)
 }
@@ -180,13 +186,22 @@ mod wasm {
 
     #[wasm_bindgen]
     impl Widget {
-        /// Run `run` (0 = the main one) as CSV text, with the columns of `springs simulate`.
+        /// Run `run` (0 = the main one; past the runs shown, the kept runs in the order kept)
+        /// as CSV text, with the columns of `springs simulate`.
         pub fn export_csv(&self, run: usize) -> Result<String, JsValue> {
             let runs = self.export_runs();
+            let kept = self.export_kept();
             let count = runs.len();
-            runs.get(run)
-                .map(run_csv)
-                .ok_or_else(|| js_error(format!("run {run}: this widget has {count} runs")))
+            let found = match run.checked_sub(count) {
+                None => runs.get(run),
+                Some(k) => kept.get(k).map(|k| &k.run),
+            };
+            found.map(run_csv).ok_or_else(|| {
+                js_error(format!(
+                    "run {run}: this widget has {count} runs and {} kept runs",
+                    kept.len()
+                ))
+            })
         }
 
         /// Plot `plot` (in page order) as an SVG document of `width` × `height` px, as shown now
@@ -199,6 +214,7 @@ mod wasm {
                 panels: &panels,
                 view: &view,
                 asks: &asks,
+                kept: Some(self.export_kept()),
             };
             plot_svg(kind, shown, (width, height), self.export_theme())
                 .map_err(|e| js_error(e.to_string()))
@@ -230,6 +246,7 @@ mod wasm {
                 panels: &panels,
                 view: &view,
                 asks: &asks,
+                kept: Some(self.export_kept()),
             };
             let theme = self.export_theme().clone().with_scale(scale);
             let backend = CanvasBackend::with_canvas_object(canvas)
@@ -246,12 +263,16 @@ mod wasm {
                 .collect()
         }
 
-        /// The runs' legend labels, main run first.
+        /// The runs' legend labels, main run first, then the kept runs' (the CSV menu).
         pub fn export_run_labels(&self) -> Vec<String> {
-            self.export_runs()
-                .iter()
-                .map(|r| r.spec().label.clone())
-                .collect()
+            let mut labels = Vec::new();
+            for r in self.export_runs() {
+                labels.push(r.spec().label.clone());
+            }
+            for k in self.export_kept().runs() {
+                labels.push(k.label.clone());
+            }
+            labels
         }
     }
 
@@ -300,6 +321,7 @@ mod tests {
             panels: &[all(runs)],
             view,
             asks: &asks,
+            kept: None,
         };
         plot_svg(kind, shown, size, theme)
     }
@@ -417,6 +439,7 @@ mod tests {
             panels: &panels,
             view: &view,
             asks: &asks,
+            kept: None,
         };
         let doc = plot_svg(PlotKind::Position, shown, (1200, 300), &Theme::light()).expect("drawn");
         for label in ["(a) a = 0.001", "(b) a = 0.01", "(c) a = 0.05"] {

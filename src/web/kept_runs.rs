@@ -1,9 +1,7 @@
 //! Kept runs (issue 11, point 2): up to four runs the reader pinned to compare later runs
 //! with, each a still copy of a run's parameters and recorded trace, drawn as a thin grey
 //! ghost in the scene and every plot and listed with its label in the legends, the readouts
-//! and the CSV menu. Plain data, no browser: a widget owns one store, its plots share it
-//! (`ghosts.rs` builds the ghosts into a panel's figure). The widget's controls for it are
-//! still on the `keep` branch: they would take the page's wasm past its size budget.
+//! and the CSV menu. Plain data, no browser: the widget owns one store, the plots share it.
 //!
 //! A kept run survives parameter changes and reruns (it is a copy: the runs it came from are
 //! replaced, it is not), and lives as long as its chapter's widget. Kept runs are not put in

@@ -60,6 +60,8 @@ mod scene_bars;
 #[cfg(target_arch = "wasm32")]
 mod scene_handles;
 #[cfg(target_arch = "wasm32")]
+mod scene_kept;
+#[cfg(target_arch = "wasm32")]
 mod scene_parts;
 #[cfg(target_arch = "wasm32")]
 mod surface;
@@ -71,6 +73,8 @@ mod widget_choice;
 mod widget_drag;
 #[cfg(target_arch = "wasm32")]
 mod widget_frame;
+#[cfg(target_arch = "wasm32")]
+mod widget_kept;
 #[cfg(target_arch = "wasm32")]
 mod widget_plots;
 #[cfg(target_arch = "wasm32")]

@@ -13,8 +13,10 @@ use crate::experiment::Run;
 use super::chapter::{Chapter, PlotKind};
 use super::display_units::UnitSystem;
 use super::figures::{caption, is_history, Options};
+use super::ghosts::{ghost_entries, ghosted_figure};
+use super::kept_runs::KeptRuns;
 use super::page_clock::PageBudget;
-use super::plot_figure::{legend, panel_figure, LegendEntry, PanelAsk};
+use super::plot_figure::{legend, LegendEntry, PanelAsk};
 use super::plot_nav::PlotNav;
 use super::plot_panel::{Overlay, PanelView};
 use super::runner::View;
@@ -87,6 +89,8 @@ pub struct PlotView {
     legend_key: String,
     /// The units the page shows (set by the widget; zoom ranges are in them).
     pub units: UnitSystem,
+    /// The kept runs drawn as ghosts (the widget's store, shared; set by the widget).
+    pub kept: KeptRuns,
     drawn_ms: f64,
     stale: Stale,
 }
@@ -160,6 +164,7 @@ impl PlotView {
             drawn_ms: f64::NEG_INFINITY,
             stale: Stale::Full,
             units: UnitSystem::Natural,
+            kept: KeptRuns::new(),
         })
     }
 
@@ -359,7 +364,7 @@ impl PlotView {
         self.stale = Stale::No;
         let mut drew = true;
         for (i, picks) in groups.iter().enumerate() {
-            let mut pf = panel_figure(self.kind, picks, view, &asks[i]);
+            let mut pf = ghosted_figure(self.kind, picks, Some(&self.kept), view, &asks[i]);
             if self.panels[i].axes_due(&mut pf) && !axes.may_redraw() {
                 drew = false; // this panel keeps its picture until the next frame
                 continue;
@@ -373,7 +378,8 @@ impl PlotView {
         }
         let figs: Vec<&Figure> = self.panels.iter().filter_map(|p| p.last.as_ref()).collect();
         let clipped = self.panels.first().and_then(|p| p.clipped);
-        let entries = legend(&figs, runs, selection, clipped);
+        let mut entries = legend(&figs, runs, selection, clipped);
+        ghost_entries(&mut entries, &self.kept, &figs);
         self.show_legend(&entries, theme)?;
         self.show_tools()?;
         Ok(drew)

@@ -19,10 +19,12 @@ use super::chain_shape::{bunching_gain, magnified, ShapeLog};
 use super::display_units::{significant, Dimension, UnitSystem};
 use super::drag::{spots, Handle, MainLane, Preview};
 use super::energy_scale::{BarAxis, TotalTracker};
+use super::kept_runs::KeptRuns;
 use super::runner::column_at;
 use super::scene_bars::{draw_bars, Bars};
 use super::scene_handles::{draw_handles, Shown};
 use super::scene_json::{scene_json, DrawnLane, LaneEnergy};
+use super::scene_kept::draw_kept;
 use super::scene_layout::{lane_spec, layout, LaneLayout};
 use super::scene_parts::{
     arrow, chain_coil, coil, gauge, ghost, line, mass, pulse, text, wall, Paint,
@@ -45,6 +47,8 @@ pub struct Scene {
     pub focus: Option<Handle>,
     /// The main run's lane as last drawn, for hit tests.
     pub main: Option<MainLane>,
+    /// The kept runs, drawn as grey rings on the main run's lane (`scene_kept.rs`).
+    pub kept: KeptRuns,
 }
 
 /// One run's state at the cursor, and where its masses are drawn.
@@ -68,6 +72,7 @@ impl Scene {
             handles: Vec::new(),
             focus: None,
             main: None,
+            kept: KeptRuns::new(),
         })
     }
 
@@ -138,6 +143,9 @@ impl Scene {
                 preview: self.preview.filter(|_| i == 0),
             };
             exported.push(painter.draw(largest, i > 0)?);
+        }
+        if let Some(lane) = scene.lanes.first() {
+            draw_kept(ctx, lane, &self.kept, tau, theme, &paint)?;
         }
         self.main = None;
         if let (Some(run), Some(lane)) = (runs.first(), scene.lanes.first()) {

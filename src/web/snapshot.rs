@@ -144,6 +144,8 @@ pub struct Snapshot {
     pub drag: Option<DragNote>,
     /// The graph's quantities across and up, by name (its menus show them), if it has one.
     pub xy: Option<[&'static str; 2]>,
+    /// The kept runs, keyed as runs are (set by the widget, which owns them: `kept_runs.rs`).
+    pub kept: Vec<RunKey>,
 }
 
 /// The scrub slider's range: its value is the cursor's time in this many parts of the
@@ -166,7 +168,8 @@ fn step_title(runner: &Runner) -> &'static str {
     }
 }
 
-fn css(theme: &Theme, colour: usize) -> String {
+/// Palette colour `colour` of `theme` as CSS (the kept runs' grey for `GHOST_COLOUR`).
+pub fn css(theme: &Theme, colour: usize) -> String {
     let c = theme.colour(colour);
     format!("#{:02x}{:02x}{:02x}", c.0, c.1, c.2)
 }
@@ -252,6 +255,7 @@ impl Snapshot {
             events: Vec::new(),
             drag: None,
             xy: None,
+            kept: Vec::new(),
         };
         s.follow(runner);
         s.events = listed(runner.runs(), s.tau)
@@ -300,16 +304,7 @@ impl Snapshot {
                 ("pressed", boolean(p.pressed)),
             ])
         });
-        let runs = self.runs.iter().map(|r| {
-            object(&[
-                ("label", text(&r.label)),
-                ("colour", r.colour.to_string()),
-                ("css", text(&r.css)),
-                ("dashed", boolean(r.dashed)),
-                ("a", number(r.a)),
-                ("x2", r.x2.map_or_else(|| "null".to_string(), number)),
-            ])
-        });
+        let runs = self.runs.iter().map(run_json);
         let events = self.events.iter().map(|e| {
             object(&[
                 ("run", e.run.to_string()),
@@ -345,6 +340,7 @@ impl Snapshot {
                 "drag",
                 self.drag.as_ref().map_or_else(|| "null".into(), drag_json),
             ),
+            ("kept", array(self.kept.iter().map(run_json))),
         ])
     }
 
@@ -402,6 +398,17 @@ impl Snapshot {
             .map(|cells| array(cells.iter().map(|c| text(c))));
         object(&[("columns", array(columns)), ("rows", array(rows))])
     }
+}
+
+fn run_json(r: &RunKey) -> String {
+    object(&[
+        ("label", text(&r.label)),
+        ("colour", r.colour.to_string()),
+        ("css", text(&r.css)),
+        ("dashed", boolean(r.dashed)),
+        ("a", number(r.a)),
+        ("x2", r.x2.map_or_else(|| "null".to_string(), number)),
+    ])
 }
 
 fn drag_json(d: &DragNote) -> String {

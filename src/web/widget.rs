@@ -14,6 +14,7 @@ use super::chapter::{Chapter, PlotKind};
 use super::display_units::UnitSystem;
 use super::drag_held::Held;
 use super::frame_budget::{Budget, COMPUTE_MS, DRAW_MS};
+use super::kept_runs::KeptRuns;
 use super::layout_bar::{layout_bar, show_layout};
 use super::messages::field_message;
 use super::page_clock::{budget_left, page_clock, PageBudget};
@@ -56,6 +57,8 @@ pub struct Widget {
     version: u32,
     /// A release being set by hand on the scene (`widget_drag.rs`).
     pub(super) held: Option<Held>,
+    /// The runs kept to compare with (`widget_kept.rs`).
+    pub(super) kept: KeptRuns,
 }
 
 fn find(root: &HtmlElement, selector: &str) -> Result<Element, JsValue> {
@@ -104,6 +107,7 @@ impl Widget {
             json: String::new(),
             version: 0,
             held: None,
+            kept: KeptRuns::new(),
         };
         start_graphs(&mut widget.plots, chapter);
         widget.refresh();
@@ -388,6 +392,11 @@ impl Widget {
         &self.theme
     }
 
+    /// The kept runs, for export.
+    pub(super) fn export_kept(&self) -> &KeptRuns {
+        &self.kept
+    }
+
     /// The runs shown and how, for export.
     pub(super) fn export_selection(&self) -> &Selection {
         &self.selection
@@ -438,6 +447,7 @@ impl Widget {
             self.snapshot.set_drag(value, note);
         }
         self.snapshot.xy = graph_axes(&self.plots).map(|a| [a.x.name(), a.y.name()]);
+        self.snapshot.kept = self.kept_keys();
         self.publish();
     }
 
