@@ -25,15 +25,16 @@ const keptLabels = (page) => page.$$eval(`${W} .kept-list .kept-label`, (ls) => 
 test('a kept run is a grey ghost in every plot, in the legends, the kept list and the CSV menu', async () => {
   const { page, problems, context } = await openPage(site.browser, `${site.origin}/?chapter=1&a=0.5&speed=8`, { viewport: { width: 1366, height: 900 } });
   await waitReady(page);
-  // Past a period (T₁(0.5) ≈ 6.6), so the period plot has the run's point to keep too.
-  await page.waitForFunction(() => Number(document.querySelector('[data-widget="1"] [data-readout="tau"]')?.textContent) > 7);
+  // Past three crossings (T₁(0.5) ≈ 6.6), so the period plot has the run's point to keep too.
+  await page.waitForFunction(() => Number(document.querySelector('[data-widget="1"] [data-readout="tau"]')?.textContent) > 9);
   await page.click(`${W} [data-kept="keep"]`);
   assert.deepEqual(await keptLabels(page), ['kept 1: a = 0.5, relativistic']);
   // A new amplitude starts the runs again; the kept run stays, in every plot's legend.
   await page.fill(`${W} [data-param="a"]`, '0.3');
   await page.press(`${W} [data-param="a"]`, 'Enter');
   await page.waitForFunction(() => new URLSearchParams(location.search).get('a') === '0.3');
-  await page.waitForFunction(() => Number(document.querySelector('[data-widget="1"] [data-readout="tau"]')?.textContent) > 1);
+  // Ghosts are drawn up to the cursor, as the live runs are: past three crossings (a measured period), every plot has it.
+  await page.waitForFunction(() => Number(document.querySelector('[data-widget="1"] [data-readout="tau"]')?.textContent) > 9);
   assert.deepEqual(await keptLabels(page), ['kept 1: a = 0.5, relativistic']);
   const before = await legends(page);
   assert.ok(before.length >= 2 && before.every((l) => l.includes('kept 1: a = 0.5, relativistic')), JSON.stringify(before));
@@ -49,7 +50,7 @@ test('a kept run is a grey ghost in every plot, in the legends, the kept list an
   const rows = lines.slice(1).map((l) => l.split(',').map(Number));
   assert.ok(rows.length > 100 && rows.every((r) => r.length === 5 && r.every(Number.isFinite)), `${rows.length} rows`);
   assert.deepEqual(rows[0].slice(0, 2), [0, 0.5], 'released at the kept amplitude');
-  assert.ok(rows.at(-1)[0] > 7, `recorded to τ = ${rows.at(-1)[0]} when kept`);
+  assert.ok(rows.at(-1)[0] > 9, `recorded to τ = ${rows.at(-1)[0]} when kept`);
   const xs = rows.map((r) => r[1]);
   assert.ok(Math.max(...xs) <= 0.5 + 1e-12 && Math.min(...xs) < -0.4, 'a swing of amplitude 0.5');
   await page.screenshot({ path: `${SCREENSHOTS}/keep-ch1-desktop.png`, fullPage: true });
