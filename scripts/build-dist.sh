@@ -13,8 +13,12 @@ wasm-bindgen --target web --no-typescript --out-dir target/wasm-bindgen \
 mkdir -p dist/pkg
 cp target/wasm-bindgen/$crate.js dist/pkg/
 # -Oz: 2.1 KB less gzipped than -O3 on the opt-level z build (BENCHMARKS.md, "Why the wasm is built for size");
-# --converge repeats the passes until the module stops shrinking (about 0.6 KB more).
-node_modules/binaryen/bin/wasm-opt -Oz --converge \
+# --converge repeats the passes until the module stops shrinking (about 0.6 KB more);
+# --low-memory-unused lets it fold constant offsets into loads and stores (2.5 KB), which holds
+# for Rust's wasm layout: the stack grows down from 1 MiB and the data lies above it, so no
+# address below 1024 is ever used; the producers and target-features sections are metadata.
+node_modules/binaryen/bin/wasm-opt -Oz --converge --low-memory-unused \
+  --strip-producers --strip-target-features \
   --enable-bulk-memory --enable-nontrapping-float-to-int --enable-reference-types \
   --enable-sign-ext --enable-mutable-globals \
   "target/wasm-bindgen/${crate}_bg.wasm" -o "dist/pkg/${crate}_bg.wasm"
