@@ -400,3 +400,27 @@ fn figures_two_point_two_and_three_point_two_open_adaptive_and_their_readouts_ag
         }
     }
 }
+
+/// Kept runs are read after the runs shown, as a run is: a copy kept at some time gives the
+/// row the run gave then, and the table takes its several-runs form.
+#[test]
+fn kept_runs_are_read_after_the_runs_shown() {
+    use relativistic_springs::web::readout::{readout_table, Readout};
+    let settings = Settings::new(Chapter::Intro);
+    let mut runner = Runner::new(settings.runs(), settings.steps).expect("runs");
+    runner.advance_live(3000);
+    let tau = runner.view_tau();
+    let units = UnitSystem::Natural;
+    let alone = readout_table(&[&runner.runs()[0]], tau, &units);
+    let copy = runner.runs()[0].recorded_copy("kept 1").expect("a copy");
+    let with = readout_table(&[&runner.runs()[0], &copy], tau, &units);
+    assert_eq!((alone.rows.len(), with.rows.len()), (1, 2));
+    assert_eq!(
+        (alone.columns.as_slice(), with.columns.as_slice()),
+        (&Readout::ONE_RUN[..], &Readout::TABLE[..])
+    );
+    assert_eq!(
+        with.rows[0], with.rows[1],
+        "the copy reads as the run it was taken from"
+    );
+}

@@ -20,6 +20,11 @@ function key(run) {
   return swatch;
 }
 
+/** The run that readout row `r` reads: the runs shown, then the kept runs. */
+function rowRun(state, r) {
+  return r < state.runs.length ? state.runs[r] : state.kept[r - state.runs.length];
+}
+
 function list(state) {
   const [cells] = state.readouts.rows;
   return el("dl", { class: "readout-list" }, state.readouts.columns.map((c, i) =>
@@ -29,8 +34,8 @@ function list(state) {
 function table(state) {
   const head = el("tr", {}, [el("th", { scope: "col", text: "Run" }),
     ...state.readouts.columns.map((c) => el("th", { scope: "col", text: c.label }))]);
-  const rows = state.readouts.rows.map((cells, r) => el("tr", { "data-run": String(r) }, [
-    el("th", { scope: "row" }, [key(state.runs[r]), state.runs[r].label]),
+  const rows = state.readouts.rows.map((cells, r) => el("tr", r < state.runs.length ? { "data-run": String(r) } : { "data-readout-kept": String(r - state.runs.length) }, [
+    el("th", { scope: "row" }, [key(rowRun(state, r)), rowRun(state, r).label]),
     ...cells.map((text, i) => el("td", { "data-readout": state.readouts.columns[i].name, "data-label": state.readouts.columns[i].label, text })),
   ]));
   return el("table", { class: "readout-table" }, [el("thead", {}, [head]), el("tbody", {}, rows)]);
@@ -38,7 +43,7 @@ function table(state) {
 
 /** The shape of the readouts: rebuilt when it changes, else only the texts are updated. */
 function shape(state) {
-  return `${state.readouts.columns.map((c) => `${c.name}:${c.label}`).join(",")}|${state.runs.map((r) => r.label).join("|")}`;
+  return `${state.readouts.columns.map((c) => `${c.name}:${c.label}`).join(",")}|${[...state.runs, ...(state.kept ?? [])].map((r) => r.label).join("|")}`;
 }
 
 /** Draws the readouts of `state` into `box`. */
@@ -46,7 +51,7 @@ export function renderReadouts(box, state) {
   if (!box) return;
   if (box.dataset.shape !== shape(state)) {
     box.dataset.shape = shape(state);
-    box.replaceChildren(state.runs.length === 1 ? list(state) : table(state));
+    box.replaceChildren(state.readouts.rows.length === 1 ? list(state) : table(state));
     return;
   }
   const cells = box.querySelectorAll("[data-readout]");

@@ -12,6 +12,7 @@ use crate::order::sort_by_time;
 use crate::params::Params;
 use crate::sample::Sample;
 use crate::simulation::Simulation;
+use crate::swings::SwingLog;
 use crate::trace::{Column, Trace};
 
 /// What a run is and how it is labelled.
@@ -82,6 +83,18 @@ pub struct Run {
     every: u64,
     since_row: u64,
     stopped: Option<SpringsError>,
+    /// A recorded copy's head as the run had it when copied (its own simulation stays at the
+    /// release): what the readouts ask of a run besides its trace.
+    frozen: Option<Frozen>,
+}
+
+/// The head of a run at the moment it was copied.
+#[derive(Debug, Clone)]
+struct Frozen {
+    tau: f64,
+    steps: u64,
+    max_speed: f64,
+    swings: SwingLog,
 }
 
 impl Run {
@@ -99,6 +112,7 @@ impl Run {
             every: recording.every,
             since_row: 0,
             stopped: None,
+            frozen: None,
         })
     }
 
@@ -164,6 +178,12 @@ impl Run {
             every: 0,
             since_row: 0,
             stopped: None,
+            frozen: Some(Frozen {
+                tau: self.tau(),
+                steps: self.steps(),
+                max_speed: self.max_speed(),
+                swings: self.swings().clone(),
+            }),
         })
     }
 
@@ -222,12 +242,23 @@ impl Run {
 
     /// Time at the newest state.
     pub fn tau(&self) -> f64 {
-        self.sim.tau()
+        self.frozen
+            .as_ref()
+            .map_or_else(|| self.sim.tau(), |f| f.tau)
     }
 
     /// Steps taken.
     pub fn steps(&self) -> u64 {
-        self.sim.steps()
+        self.frozen
+            .as_ref()
+            .map_or_else(|| self.sim.steps(), |f| f.steps)
+    }
+
+    /// The swings seen at every step (a recorded copy: those seen until it was copied).
+    pub fn swings(&self) -> &SwingLog {
+        self.frozen
+            .as_ref()
+            .map_or_else(|| self.sim.swings(), |f| &f.swings)
     }
 
     /// The newest state.
@@ -237,7 +268,9 @@ impl Run {
 
     /// Largest |v| of any mass over every step so far (the trace may be thinned).
     pub fn max_speed(&self) -> f64 {
-        self.sim.max_speed()
+        self.frozen
+            .as_ref()
+            .map_or_else(|| self.sim.max_speed(), |f| f.max_speed)
     }
 }
 

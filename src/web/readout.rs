@@ -203,7 +203,7 @@ pub fn run_readouts(run: &Run, tau: f64, units: &UnitSystem) -> RunReadouts {
     let at = tau.min(run.tau());
     let time_text = |v: f64| fmt_sig(v, Dimension::Time, units);
     let energy_text = |v: f64| fmt_sig(v, Dimension::Energy, units);
-    let swings = run.simulation().swings();
+    let swings = run.swings();
     let period = swings.crossing_before(at).map_or("–".to_string(), |c| {
         if c.period.is_finite() {
             time_text(c.period)
@@ -257,7 +257,7 @@ fn current_amplitude(run: &Run, tau: f64) -> f64 {
     if let Some(amp) = amplitude_from_energy(p, run.trace().column(Column::Energy)[0]) {
         return amp;
     }
-    let swings = run.simulation().swings();
+    let swings = run.swings();
     swings
         .turn_before(tau)
         .map_or(0.5 * (p.a - p.release_x2()).abs(), |t| t.amplitude)
@@ -295,8 +295,9 @@ pub struct ReadoutTable {
     pub rows: Vec<Vec<String>>,
 }
 
-/// The readouts of `runs` at the cursor `tau`, in `units`.
-pub fn readout_table(runs: &[Run], tau: f64, units: &UnitSystem) -> ReadoutTable {
+/// The readouts of `runs` at the cursor `tau`, in `units`: the runs shown, then any kept runs
+/// (each read as a run is, at the cursor or at its own end if it was kept shorter).
+pub fn readout_table(runs: &[&Run], tau: f64, units: &UnitSystem) -> ReadoutTable {
     let columns: Vec<Readout> = if runs.len() == 1 {
         Readout::ONE_RUN.to_vec()
     } else {

@@ -250,7 +250,11 @@ impl Snapshot {
                     x2: r.params().is_two_mass().then(|| r.params().release_x2()),
                 })
                 .collect(),
-            readouts: readout_table(runner.runs(), runner.view_tau(), units),
+            readouts: readout_table(
+                &runner.runs().iter().collect::<Vec<_>>(),
+                runner.view_tau(),
+                units,
+            ),
             units_si: units.is_si(),
             events: Vec::new(),
             drag: None,

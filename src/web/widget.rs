@@ -20,12 +20,14 @@ use super::messages::field_message;
 use super::page_clock::{budget_left, page_clock, PageBudget};
 use super::plot_figure::PanelAsk;
 use super::plots::{graph_axes, start_graphs, PlotView};
+use super::readout::readout_table;
 use super::runner::Runner;
 use super::scene::Scene;
 use super::selection::{Layout, Selection};
 use super::settings::Settings;
 use super::snapshot::{PlayAction, Snapshot};
 use super::view_choice::choose_plots;
+use crate::experiment::Run;
 
 fn js_error(e: SpringsError) -> JsValue {
     js_sys::Error::new(&e.to_string()).into()
@@ -448,6 +450,12 @@ impl Widget {
         }
         self.snapshot.xy = graph_axes(&self.plots).map(|a| [a.x.name(), a.y.name()]);
         self.snapshot.kept = self.kept_keys();
+        if !self.kept.is_empty() {
+            let kept = self.kept.runs().map(|k| &k.run);
+            let all: Vec<&Run> = self.runner.runs().iter().chain(kept).collect();
+            let tau = self.runner.view_tau();
+            self.snapshot.readouts = readout_table(&all, tau, &self.units);
+        }
         self.publish();
     }
 

@@ -38,6 +38,10 @@ test('a kept run is a grey ghost in every plot, in the legends, the kept list an
   assert.deepEqual(await keptLabels(page), ['kept 1: a = 0.5, relativistic']);
   const before = await legends(page);
   assert.ok(before.length >= 2 && before.every((l) => l.includes('kept 1: a = 0.5, relativistic')), JSON.stringify(before));
+  // The readouts list it after the runs shown, read at the cursor as they are.
+  const rowsRead = await page.$$eval(`${W} .readout-table tbody tr`, (trs) => trs.map((tr) => [tr.querySelector('th').textContent, tr.querySelector('[data-readout="tau"]')?.textContent]));
+  assert.equal(rowsRead.length, 3, JSON.stringify(rowsRead));
+  assert.ok(rowsRead[2][0].includes('kept 1: a = 0.5, relativistic') && Number(rowsRead[2][1]) > 0, JSON.stringify(rowsRead));
   assert.equal(new URL(page.url()).searchParams.has('kept'), false, 'kept runs are not in the link');
   // The CSV menu lists the runs shown, then the kept run; its CSV is the run kept at a = 0.5.
   const options = await page.$$eval(`${W} [data-share="run"] option`, (o) => o.map((x) => x.textContent));
