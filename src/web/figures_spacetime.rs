@@ -13,7 +13,7 @@ use crate::history::hermite;
 use crate::trace::Column;
 
 use super::recording::upto;
-use super::selection::Pick;
+use super::selection::{Pick, GHOST_ID};
 
 /// Reference periods the recent view shows.
 pub const RECENT_PERIODS: f64 = 3.0;
@@ -98,7 +98,11 @@ fn received_now(
         .collect()
 }
 
-/// The spacetime diagram of the first run picked, up to the cursor `tau`.
+/// A kept run's pick id and the world lines of its two masses, as (x, τ) points.
+type GhostLines = (usize, Vec<(f64, f64)>, Vec<(f64, f64)>);
+
+/// The spacetime diagram of the first run picked, up to the cursor `tau`, with the world lines
+/// of any kept runs picked (from [`GHOST_ID`] on) for `web::ghosts` to grey.
 pub fn spacetime(runs: &[Pick], tau: f64, recent: bool) -> Figure {
     let Some(p) = runs.first() else {
         return Figure::default();
@@ -116,6 +120,22 @@ pub fn spacetime(runs: &[Pick], tau: f64, recent: bool) -> Figure {
         .chain(&x2[start..])
         .filter(|x| x.is_finite())
         .fold(1e-9_f64, |m, x| m.max(x.abs()));
+    // Kept runs (`web::ghosts`): their world lines over the same time, in the same frame.
+    let ghosts: Vec<GhostLines> = runs
+        .iter()
+        .filter(|g| g.id >= GHOST_ID)
+        .map(|g| {
+            let gt = upto(g.run, tau, Column::Tau);
+            let from = range.map_or(0, |(lo, _)| gt.partition_point(|&s| s < lo));
+            let line = |c: Column| world_line(&gt[from..], &upto(g.run, tau, c)[from..]);
+            (g.id, line(Column::X1), line(Column::X2))
+        })
+        .collect();
+    let extent = ghosts
+        .iter()
+        .flat_map(|(_, a, b)| a.iter().chain(b))
+        .filter(|p| p.0.is_finite())
+        .fold(extent, |m, p| m.max(p.0.abs()));
     // A signal received in the window left its source at most 2·extent earlier (the masses are
     // never further apart): the rows from there on are all the signals need.
     let first = t[start..].first().copied().unwrap_or(0.0);
@@ -152,6 +172,17 @@ pub fn spacetime(runs: &[Pick], tau: f64, recent: bool) -> Figure {
     }
     for s in &mut fig.series {
         s.run = Some(p.id);
+    }
+    for (id, g1, g2) in ghosts {
+        let label = runs
+            .iter()
+            .find(|g| g.id == id)
+            .map(|g| g.run.spec().label.clone());
+        for (points, name) in [(g1, label.unwrap_or_default()), (g2, String::new())] {
+            let mut s = Series::new(name, points, SeriesStyle::solid(0));
+            s.run = Some(id);
+            fig.series.push(s);
+        }
     }
     if let Some((lo, hi)) = range {
         fig = fig.with_y_range(lo, hi);

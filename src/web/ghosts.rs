@@ -12,9 +12,7 @@ use super::plot_figure::{figure_with, LegendEntry, PanelAsk, PanelFigure};
 use super::runner::View;
 use super::selection::Pick;
 
-/// The run id the first kept run's series carry in a figure (the next ones follow): far past
-/// any widget's runs, so no legend, selection or clipping takes a ghost for a live run.
-pub const GHOST_ID: usize = 1 << 20;
+pub use super::selection::GHOST_ID;
 
 /// Line width of a ghost (CSS px): thinner than any live run's curve.
 pub const GHOST_WIDTH: f64 = 1.0;
@@ -70,7 +68,7 @@ pub fn mark_ghosts(fig: &mut Figure) {
 
 /// The legend entries of the kept runs: a grey line and the kept run's label each, after
 /// `entries` (a figure whose legend already lists a kept run keeps that one entry), when the
-/// figures `figs` draw ghosts at all (the spacetime diagram draws one run only).
+/// figures `figs` draw ghosts at all.
 pub fn ghost_entries(entries: &mut Vec<LegendEntry>, kept: &KeptRuns, figs: &[&Figure]) {
     entries.retain(|e| !kept.runs().any(|k| k.label == e.label));
     let drawn = figs
@@ -197,14 +195,6 @@ mod tests {
                     .iter()
                     .filter(|s| s.style.colour == GHOST_COLOUR)
                     .collect();
-                // The spacetime diagram draws the world lines of one run, the first.
-                if kind == PlotKind::Spacetime {
-                    assert!(grey.is_empty(), "{chapter:?}: one run's diagram");
-                    let mut entries = Vec::new();
-                    ghost_entries(&mut entries, &kept, &[&pf.fig]);
-                    assert!(entries.is_empty(), "no ghost, no legend entry");
-                    continue;
-                }
                 assert!(
                     grey.iter().any(|s| !s.points.is_empty()),
                     "{chapter:?} {kind:?}: no ghost in {:?}",

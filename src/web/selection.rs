@@ -102,6 +102,11 @@ impl PlotKind {
     }
 }
 
+/// The id the first kept run carries as a pick (the next ones follow): far past any widget's
+/// runs, so no legend, selection or clipping takes a kept run's ghost for a live run
+/// (`web::ghosts` builds and restyles them).
+pub const GHOST_ID: usize = 1 << 20;
+
 /// One run as a plot draws it: the run, its index in the widget (what legends and readouts
 /// call it) and the palette colour it is drawn in.
 #[derive(Clone, Copy)]
