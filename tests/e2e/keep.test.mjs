@@ -36,6 +36,12 @@ test('a kept run is a grey ghost in every plot, in the legends, the kept list an
   // Ghosts are drawn up to the cursor, as the live runs are: past three crossings (a measured period), every plot has it.
   await page.waitForFunction(() => Number(document.querySelector('[data-widget="1"] [data-readout="tau"]')?.textContent) > 9);
   assert.deepEqual(await keptLabels(page), ['kept 1: a = 0.5, relativistic']);
+  // A frame redraws the axes (and legends) of as many plots as it has time for: the others
+  // follow on the next frames, so wait until none is waiting before reading every legend.
+  await page.waitForFunction(() => window.relativisticSprings.widget('1').plots_waiting() === 0);
+  // The period plot's point of the kept run appears once the cursor has passed the run's
+  // third zero crossing on a drawn frame; give the legends a few frames to list it.
+  await page.waitForFunction((label) => [...document.querySelectorAll('[data-widget="1"] figure.plot .legend')].every((l) => l.textContent.includes(label)), 'kept 1: a = 0.5, relativistic', { timeout: 10000 }).catch(() => {});
   const before = await legends(page);
   assert.ok(before.length >= 2 && before.every((l) => l.includes('kept 1: a = 0.5, relativistic')), JSON.stringify(before));
   // The readouts list it after the runs shown, read at the cursor as they are.
