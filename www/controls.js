@@ -6,18 +6,9 @@
 // Everything a control shows (the play button's label, the scrub thumb, each field's value,
 // the presets, the note, the kept runs, the readouts, the events) is drawn by render() from the widget's one
 // snapshot (widget.snapshot(), JSON), so no control keeps a state of its own.
+import { el } from "./dom.js";
 import { keptAction, renderKept } from "./kept.js";
 import { renderEvents, renderReadouts } from "./readouts.js";
-
-function el(tag, attrs = {}, children = []) {
-  const node = document.createElement(tag);
-  for (const [key, value] of Object.entries(attrs)) {
-    if (key === "text") node.textContent = value;
-    else node.setAttribute(key, value);
-  }
-  node.append(...children);
-  return node;
-}
 
 function rangeAttrs(slider) {
   return { min: String(slider.min), max: String(slider.max), step: String(slider.step) };

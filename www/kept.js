@@ -2,21 +2,12 @@
 // when several are shown), one line per kept run with its grey key (dashed as its ghost is),
 // its label and its Remove button, and "Clear kept runs". Drawn from the snapshot's `kept` and
 // `runs` (see controls.js render); the store, the labels and the limit are the widget's.
+import { el } from "./dom.js";
 
 /** What keeping does and how long a kept run lasts (the keep button's title). */
 const KEEP_TITLE = "Pins this run's parameters and recorded trace as a thin grey ghost in the scene and every plot, "
   + "to compare with the next runs (up to four). Kept runs stay through parameter changes and reruns in this "
   + "chapter; they are not carried to another chapter, nor into the link.";
-
-function el(tag, attrs = {}, children = []) {
-  const node = document.createElement(tag);
-  for (const [key, value] of Object.entries(attrs)) {
-    if (key === "text") node.textContent = value;
-    else node.setAttribute(key, value);
-  }
-  node.append(...children);
-  return node;
-}
 
 /** The parts that stay: the run menu, the keep button, the message slot, the list, clear. */
 function build(box) {

@@ -2,16 +2,7 @@
 // one run as a list of labelled values, several as a table with a row per run (its colour key
 // and label first); the events up to the cursor as a list ordered by time, each a button that
 // moves the cursor there. Every text comes from the snapshot; nothing here computes a value.
-
-function el(tag, attrs = {}, children = []) {
-  const node = document.createElement(tag);
-  for (const [key, value] of Object.entries(attrs)) {
-    if (key === "text") node.textContent = value;
-    else node.setAttribute(key, value);
-  }
-  node.append(...children);
-  return node;
-}
+import { el } from "./dom.js";
 
 /** A small swatch in a run's colour, dashed for a comparison run. */
 function key(run) {
