@@ -75,7 +75,8 @@ async function show(page, state) {
     const w = window.relativisticSprings.widget(id);
     w.set_playing(false);
     if (preset) w.scrub(1); // a preset's run is computed whole: the cursor at its end
-    else w.advance(steps);
+    // Every run to the same time (steps of the chapter's dt): adaptive runs take uneven steps.
+    else w.advance_to(steps * Number(w.param('dt')));
   }, [state.chapter, state.preset, OPEN_STEPS]);
   if (state.preset) await waitComputed(page, state.chapter);
   // Two animation frames: the widget draws everything on the first one after a change.
