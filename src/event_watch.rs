@@ -39,7 +39,8 @@ pub struct EventWatch {
     top_speed: [f64; 2],
     /// Which masses were reported within 1e-15 of light speed.
     near_light: [bool; 2],
-    coarse_reported: bool,
+    /// A fixed-step run not yet warned that its step is too coarse.
+    watch_turns: bool,
 }
 
 /// How a run is stepped, as the watch needs to know it.
@@ -70,7 +71,7 @@ impl EventWatch {
             fixed_step: stepping.fixed_step,
             top_speed: [first.v1.abs(), first.v2.abs()],
             near_light: [false; 2],
-            coarse_reported: false,
+            watch_turns: stepping.fixed_step.is_some(),
         }
     }
 
@@ -82,6 +83,11 @@ impl EventWatch {
     /// Events not kept because [`MAX_EVENTS`] were already stored.
     pub fn dropped(&self) -> u64 {
         self.dropped
+    }
+
+    /// The state after the last step looked at (the release before any).
+    pub fn last_seen(&self) -> &Watch {
+        &self.prev
     }
 
     /// Largest |v| of any mass seen so far.
@@ -137,15 +143,17 @@ impl EventWatch {
         located: &[Crossing],
     ) {
         let s1 = v1.abs();
-        self.top_speed[i] = self.top_speed[i].max(s1);
+        // A plain comparison rather than f64::max: a NaN speed is not kept either way, and this
+        // runs twice a step.
+        if s1 > self.top_speed[i] {
+            self.top_speed[i] = s1;
+        }
         if s1 >= 1.0 && v0.abs() < 1.0 {
             self.passed_light_speed(i, (v0.abs(), s1), (t0, t1), located);
         }
         // A turning point (the velocity changed sign during the step) of a fixed-step run.
-        if v0 * v1 < 0.0 && !self.coarse_reported && t1 > t0 {
-            if let Some(dt) = self.fixed_step {
-                self.watch_turning(i, (v0, v1), (t0, t1), dt);
-            }
+        if self.watch_turns && v0 * v1 < 0.0 && t1 > t0 {
+            self.watch_turning(i, (v0, v1), (t0, t1));
         }
     }
 
@@ -192,11 +200,12 @@ impl EventWatch {
     /// A fixed-step run at a turning point of mass i: the turning lasts about
     /// |v|max / |dv/dtau|, dv/dtau taken across the step; under 10 dt the step is too coarse.
     #[cold]
-    fn watch_turning(&mut self, i: usize, (v0, v1): (f64, f64), (t0, t1): (f64, f64), dt: f64) {
+    fn watch_turning(&mut self, i: usize, (v0, v1): (f64, f64), (t0, t1): (f64, f64)) {
+        let Some(dt) = self.fixed_step else { return };
         let rate = (v1 - v0).abs() / (t1 - t0);
         let turning_time = self.top_speed[i] / rate;
         if turning_time < 10.0 * dt {
-            self.coarse_reported = true;
+            self.watch_turns = false;
             self.record(Event {
                 tau: t1,
                 mass: Some(i as u8 + 1),
@@ -223,6 +232,9 @@ impl EventWatch {
         self.past_light[i] = true;
     }
 
+    /// Forced inline natively like [`EventWatch::observe`]: a call here cost the thesis schemes,
+    /// whose step is cheap, about 4 % of their instructions.
+    #[cfg_attr(not(target_arch = "wasm32"), inline(always))]
     fn watch_lookbacks(&mut self, now: Watch) {
         let (t0, h) = (self.prev.tau, now.tau - self.prev.tau);
         // The separation L + x1 - x2 (for L = 0 exactly x1 - x2: adding +0 changes no sign).

@@ -6,7 +6,7 @@
 use crate::error::SpringsError;
 use crate::event_watch::{EventWatch, Stepping};
 use crate::params::Params;
-use crate::swings::SwingLog;
+use crate::swings::{SwingLog, SwingState};
 use crate::watch::{Crossing, Watch};
 
 /// The per-step notes of one run.
@@ -23,12 +23,9 @@ impl StepLog {
     /// Starts the notes at the release `first`, with the history the engine holds then.
     pub fn new(first: Watch, params: &Params, stepping: Stepping, history_points: usize) -> Self {
         let two_mass = params.is_two_mass();
-        let mut swings = SwingLog::new();
-        let (d, rate) = swing(two_mass, &first);
-        swings.observe(first.tau, d, rate);
         StepLog {
             events: EventWatch::new(first, params, stepping),
-            swings,
+            swings: SwingLog::new(swing(two_mass, &first)),
             steps: 0,
             peak_history_points: history_points,
             two_mass,
@@ -48,10 +45,10 @@ impl StepLog {
         history_points: usize,
     ) {
         self.steps += 1;
+        let before = swing(self.two_mass, self.events.last_seen());
         self.events.observe(now, fast_bead, located);
         self.peak_history_points = self.peak_history_points.max(history_points);
-        let (d, rate) = swing(self.two_mass, &now);
-        self.swings.observe(now.tau, d, rate);
+        self.swings.step(before, swing(self.two_mass, &now));
     }
 
     /// The run stopped at `tau` on `e` (recorded as an event).
@@ -80,12 +77,13 @@ impl StepLog {
     }
 }
 
-/// The displacement the swing log follows, and its rate: mass 1's for one mass, half the
-/// extension for two (see [`crate::swings`]).
-fn swing(two_mass: bool, w: &Watch) -> (f64, f64) {
+/// The state the swing log follows: the time, the displacement and its rate, mass 1's for one
+/// mass, half the extension for two (see [`crate::swings`]).
+#[inline(always)]
+fn swing(two_mass: bool, w: &Watch) -> SwingState {
     if two_mass {
-        (0.5 * (w.x1 - w.x2), 0.5 * (w.v1 - w.v2))
+        (w.tau, 0.5 * (w.x1 - w.x2), 0.5 * (w.v1 - w.v2))
     } else {
-        (w.x1, w.v1)
+        (w.tau, w.x1, w.v1)
     }
 }

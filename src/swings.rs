@@ -41,11 +41,12 @@ pub struct Turn {
 pub struct SwingLog {
     crossings: Vec<Crossing>,
     turns: Vec<Turn>,
-    /// The last state seen: (tau, displacement, rate).
-    prev: Option<(f64, f64, f64)>,
     /// The last two crossing times, newest first (NaN: none yet).
     zeros: [f64; 2],
 }
+
+/// One state the log looks at: (tau, displacement, rate).
+pub type SwingState = (f64, f64, f64);
 
 /// Pushes onto a bounded log, first thinning it to every other entry (the newest kept) when full.
 fn push_bounded<T>(log: &mut Vec<T>, item: T) {
@@ -66,41 +67,41 @@ fn last_before<T>(log: &[T], tau: f64, at: impl Fn(&T) -> f64) -> Option<&T> {
 }
 
 impl SwingLog {
-    /// An empty log.
-    pub fn new() -> SwingLog {
-        SwingLog {
+    /// A log starting at the release `(tau, d, rate)`: a release from rest is a turning point.
+    pub fn new((tau, d, rate): SwingState) -> SwingLog {
+        let mut log = SwingLog {
             zeros: [f64::NAN; 2],
             ..SwingLog::default()
+        };
+        if rate == 0.0 && tau.is_finite() && d.is_finite() {
+            let amplitude = d.abs();
+            push_bounded(&mut log.turns, Turn { tau, amplitude });
         }
+        log
     }
 
-    /// Looks at the state after a step (or the release): displacement `d`, its rate `rate`.
+    /// Looks at one step, from the state `from` to the state `to`. The log keeps no state of
+    /// its own between steps (the caller has both ends), so the common step, one that neither
+    /// crosses zero nor turns, is two products and three comparisons and stores nothing.
     #[inline(always)]
-    pub fn observe(&mut self, tau: f64, d: f64, rate: f64) {
-        if !(tau.is_finite() && d.is_finite() && rate.is_finite()) {
+    pub fn step(&mut self, from: SwingState, to: SwingState) {
+        let ((t0, d0, r0), (tau, d, rate)) = (from, to);
+        // Both products positive means same, nonzero signs (an underflowing product falls
+        // through to the full test below, as does anything not finite).
+        if d0 * d > 0.0 && r0 * rate > 0.0 && tau > t0 && (d * rate).is_finite() {
             return;
         }
-        // Most steps neither cross zero nor turn: both products positive means same, nonzero
-        // signs (an underflowing product falls through to the full test below).
-        if let Some((t0, d0, r0)) = self.prev {
-            if d0 * d > 0.0 && r0 * rate > 0.0 && tau > t0 {
-                self.prev = Some((tau, d, rate));
-                return;
-            }
-        }
-        let Some((t0, d0, r0)) = self.prev.replace((tau, d, rate)) else {
-            // A release from rest is a turning point.
-            if rate == 0.0 {
-                push_bounded(
-                    &mut self.turns,
-                    Turn {
-                        tau,
-                        amplitude: d.abs(),
-                    },
-                );
-            }
+        self.step_apart(from, to);
+    }
+
+    /// A step that may cross zero or turn.
+    #[cold]
+    #[inline(never)]
+    fn step_apart(&mut self, (t0, d0, r0): SwingState, (tau, d, rate): SwingState) {
+        let finite = |x: f64, y: f64, z: f64| x.is_finite() && y.is_finite() && z.is_finite();
+        if !(finite(tau, d, rate) && finite(t0, d0, r0)) {
             return;
-        };
+        }
         let h = tau - t0;
         if h <= 0.0 {
             return;
@@ -178,10 +179,13 @@ mod tests {
 
     /// x = A cos(w t) sampled every `h`: crossings at (k + 1/2) pi / w, turns at k pi / w.
     fn cosine(amp: f64, w: f64, h: f64, steps: usize) -> SwingLog {
-        let mut log = SwingLog::new();
-        for i in 0..=steps {
+        let at = |i: usize| {
             let t = i as f64 * h;
-            log.observe(t, amp * (w * t).cos(), -amp * w * (w * t).sin());
+            (t, amp * (w * t).cos(), -amp * w * (w * t).sin())
+        };
+        let mut log = SwingLog::new(at(0));
+        for i in 1..=steps {
+            log.step(at(i - 1), at(i));
         }
         log
     }
