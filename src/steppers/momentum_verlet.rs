@@ -25,6 +25,8 @@ pub struct MomentumVerlet<M> {
     x: [GridHistory; 2],
     /// p_n and p_{n+1} of each mass.
     p: [[f64; 2]; 2],
+    /// The velocity of p_n of each mass, the watched one.
+    v: [f64; 2],
     r: [f64; 2],
     check: NeighbourCheck,
 }
@@ -44,13 +46,14 @@ impl<M: TwoMass> MomentumVerlet<M> {
         let _ = x[1].push(x2 + v2 * h);
         let (p1, p2) = (model.momentum(v1), model.momentum(v2));
         MomentumVerlet {
-            model,
             h,
             n: 0,
             x,
             p: [[p1, p1], [p2, p2]],
+            v: [model.velocity(p1), model.velocity(p2)],
             r: [0.0; 2],
             check,
+            model,
         }
     }
 
@@ -60,9 +63,13 @@ impl<M: TwoMass> MomentumVerlet<M> {
 }
 
 impl<M: TwoMass> Engine for MomentumVerlet<M> {
+    // Inlined natively into `advance_logged`, which reads the new state straight back: through
+    // memory those reads stall on the stores just made (BENCHMARKS.md, "Against d8549e2").
+    #[cfg_attr(not(target_arch = "wasm32"), inline(always))]
     fn step(&mut self) -> Result<(), SpringsError> {
         let (h, c) = (self.h, self.n + 1);
         let mut next = [[0.0; 2]; 2];
+        let mut v = [0.0; 2];
         for (i, out) in next.iter_mut().enumerate() {
             let (x, x_prev) = (self.x[i].newest(), self.position(i, c - 1));
             let [p_prev, p] = self.p[i];
@@ -74,6 +81,7 @@ impl<M: TwoMass> Engine for MomentumVerlet<M> {
                 p_prev + 2.0 * h * self.model.force(x, p, y),
             ];
             self.r[i] = k as f64 * h;
+            v[i] = self.model.velocity(p);
         }
         if !next.iter().flatten().all(|v| v.is_finite()) {
             return Err(SpringsError::NonFinite {
@@ -84,6 +92,7 @@ impl<M: TwoMass> Engine for MomentumVerlet<M> {
         for (i, [_, p]) in next.into_iter().enumerate() {
             self.p[i] = [self.p[i][1], p];
         }
+        self.v = v;
         self.n += 1;
         Ok(())
     }
@@ -127,13 +136,14 @@ impl<M: TwoMass> Engine for MomentumVerlet<M> {
         }
     }
 
+    #[cfg_attr(not(target_arch = "wasm32"), inline(always))]
     fn watch(&self) -> Watch {
         Watch {
             tau: self.tau(),
             x1: self.position(0, self.n),
-            v1: self.model.velocity(self.p[0][0]),
+            v1: self.v[0],
             x2: self.position(1, self.n),
-            v2: self.model.velocity(self.p[1][0]),
+            v2: self.v[1],
             r1: self.r[0],
             r2: self.r[1],
         }

@@ -24,7 +24,9 @@ pub struct ThesisVerlet {
     n: u64,
     x: [GridHistory; 2],
     r: [f64; 2],
-    v_start: [f64; 2],
+    /// Position and central-difference velocity of each mass at tau = n dt, kept by the step
+    /// that has both ends of the difference in hand (the watch after every step reads them).
+    now: [[f64; 2]; 2],
     check: NeighbourCheck,
 }
 
@@ -40,7 +42,7 @@ impl ThesisVerlet {
             n: 0,
             x,
             r: [0.0; 2],
-            v_start: [v1, v2],
+            now: [[x1, v1], [x2, v2]],
             check,
         }
     }
@@ -48,21 +50,19 @@ impl ThesisVerlet {
     fn position(&self, i: usize, k: u64) -> f64 {
         self.x[i].get(k).unwrap_or(f64::NAN)
     }
-
-    fn velocity(&self, i: usize) -> f64 {
-        if self.n == 0 {
-            return self.v_start[i];
-        }
-        (self.position(i, self.n + 1) - self.position(i, self.n - 1)) / (2.0 * self.h)
-    }
 }
 
 impl Engine for ThesisVerlet {
+    // Inlined natively into `advance_logged`, which reads the new state straight back: through
+    // memory those reads stall on the stores just made (BENCHMARKS.md, "Against d8549e2").
+    #[cfg_attr(not(target_arch = "wasm32"), inline(always))]
     fn step(&mut self) -> Result<(), SpringsError> {
         let (h, c) = (self.h, self.n + 1);
         let mut next = [0.0; 2];
+        let mut held = [[0.0; 2]; 2];
         for (i, out) in next.iter_mut().enumerate() {
             let (x, x_prev) = (self.x[i].newest(), self.position(i, c - 1));
+            held[i] = [x, x_prev];
             let src = &self.x[1 - i];
             let k = grid_retarded_index(src, c, x, h, self.check);
             let y = src.get(k).unwrap_or(f64::NAN);
@@ -75,6 +75,10 @@ impl Engine for ThesisVerlet {
             });
         }
         push_pair(&mut self.x, next, c + 1, h)?;
+        for ((now, [x, x_prev]), x_next) in self.now.iter_mut().zip(held).zip(next) {
+            // The state at the new step c: x_c and (x_{c+1} - x_{c-1}) / 2 dt.
+            *now = [x, (x_next - x_prev) / (2.0 * h)];
+        }
         self.n += 1;
         Ok(())
     }
@@ -106,13 +110,14 @@ impl Engine for ThesisVerlet {
         w.newtonian_sample(Delayed.energy(w.x1, w.v1, w.x2, w.v2))
     }
 
+    #[cfg_attr(not(target_arch = "wasm32"), inline(always))]
     fn watch(&self) -> Watch {
         Watch {
             tau: self.tau(),
-            x1: self.position(0, self.n),
-            v1: self.velocity(0),
-            x2: self.position(1, self.n),
-            v2: self.velocity(1),
+            x1: self.now[0][0],
+            v1: self.now[0][1],
+            x2: self.now[1][0],
+            v2: self.now[1][1],
             r1: self.r[0],
             r2: self.r[1],
         }
