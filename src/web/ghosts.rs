@@ -67,10 +67,12 @@ pub fn mark_ghosts(fig: &mut Figure) {
 }
 
 /// The legend entries of the kept runs: a grey line and the kept run's label each, after
-/// `entries` (a figure whose legend already lists a kept run keeps that one entry), when the
-/// figures `figs` draw ghosts at all.
+/// `entries` (which lose whatever entries the figures made for the kept runs' own curves), when
+/// the figures `figs` draw ghosts at all.
 pub fn ghost_entries(entries: &mut Vec<LegendEntry>, kept: &KeptRuns, figs: &[&Figure]) {
-    entries.retain(|e| !kept.runs().any(|k| k.label == e.label));
+    // A plot may name a ghost's curves after its run and what they show ("kept 1: …: spring");
+    // the one grey entry below stands for all of them.
+    entries.retain(|e| !kept.runs().any(|k| e.label.starts_with(k.label.as_str())));
     let drawn = figs
         .iter()
         .any(|f| f.series.iter().any(|s| s.style.colour == GHOST_COLOUR));
@@ -209,8 +211,13 @@ mod tests {
                 ghost_entries(&mut entries, &kept, &[&pf.fig]);
                 let labels: Vec<&str> = entries.iter().map(|e| e.label.as_str()).collect();
                 for (i, k) in kept.runs().enumerate() {
-                    let found: Vec<_> = entries.iter().filter(|e| e.label == k.label).collect();
+                    // Listed once, under its own label, and in no other entry either.
+                    let found: Vec<_> = entries
+                        .iter()
+                        .filter(|e| e.label.contains(k.label.as_str()))
+                        .collect();
                     assert_eq!(found.len(), 1, "{chapter:?} {kind:?}: {labels:?}");
+                    assert_eq!(found[0].label, k.label);
                     assert_eq!(found[0].style.map(|s| s.dashed), Some(i == 1));
                     assert!(found[0].run.is_none());
                 }
