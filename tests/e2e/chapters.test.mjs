@@ -199,6 +199,25 @@ test('HiDPI and a phone-sized screen: sharp canvases, no sideways scrolling', as
   const overflow = await page.evaluate(() => document.documentElement.scrollWidth - window.innerWidth);
   assert.ok(overflow <= 1, `no horizontal overflow at phone width (${overflow}px)`);
   await page.screenshot({ path: `${SCREENSHOTS}/phone-chapter-3.png`, fullPage: true });
+  // In every chapter each control fits inside its widget (a menu's longest choice once pushed
+  // chapter 4's past the edge) and the readouts need no sideways scrolling to be read.
+  const chapters = await page.evaluate(() => window.relativisticSprings.description().chapters.map((c) => c.id));
+  for (const id of chapters) {
+    await page.click(`nav [data-nav="${id}"]`);
+    await page.waitForTimeout(100);
+    const wide = await page.evaluate((c) => {
+      const w = document.querySelector(`[data-widget="${c}"]`);
+      const right = w.getBoundingClientRect().right;
+      const controls = [...w.querySelectorAll('select, input, button')]
+        .filter((e) => e.offsetParent && e.getBoundingClientRect().right > right + 1)
+        .map((e) => e.dataset.param || e.textContent || e.tagName);
+      const readouts = [...w.querySelectorAll('.readouts')]
+        .filter((r) => r.scrollWidth > r.clientWidth + 1).map((r) => `readouts ${r.scrollWidth} > ${r.clientWidth}`);
+      return [...controls, ...readouts];
+    }, id);
+    assert.deepEqual(wide, [], `chapter ${id} at 390 px: wider than the widget`);
+  }
+  await page.click('nav [data-nav="3"]');
   await page.setViewportSize({ width: 700, height: 844 });
   await page.waitForTimeout(200);
   const wider = await page.$eval('[data-chapter="3"] canvas.scene', (c) => [c.width, c.clientWidth]);
