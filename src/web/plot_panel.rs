@@ -114,9 +114,15 @@ impl PanelView {
         self.layers.remove();
     }
 
-    /// Refits both canvases to their CSS size × dpr; true (and axes due) if either changed.
-    pub fn fit(&mut self) -> bool {
-        let changed = self.axes.fit() | self.series.fit();
+    /// Measures both canvases ([`Surface::measure`]).
+    pub fn measure(&mut self) {
+        self.axes.measure();
+        self.series.measure();
+    }
+
+    /// Resizes both canvases as last measured; true (and axes due) if either changed.
+    pub fn resize(&mut self) -> bool {
+        let changed = self.axes.resize() | self.series.resize();
         if changed {
             self.frame = None;
         }

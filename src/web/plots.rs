@@ -175,7 +175,19 @@ impl PlotView {
 
     /// Refits every panel's canvases; true (and axes due) if any changed.
     pub fn fit(&mut self) -> bool {
-        self.panels.iter_mut().fold(false, |r, p| p.fit() | r)
+        self.measure();
+        self.resize()
+    }
+
+    /// Measures every panel's canvases, before any is resized: one page layout for all (see
+    /// [`Surface::measure`](super::surface::Surface::measure)).
+    pub fn measure(&mut self) {
+        self.panels.iter_mut().for_each(PanelView::measure);
+    }
+
+    /// Resizes the panels' canvases as last measured; true if any changed.
+    pub fn resize(&mut self) -> bool {
+        self.panels.iter_mut().fold(false, |r, p| p.resize() | r)
     }
 
     /// Forgets ranges, zoom and crosshair (a new run).

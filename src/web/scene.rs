@@ -81,9 +81,14 @@ impl Scene {
         self.totals.clear();
     }
 
-    /// Refits the backing store; true when it changed (and must be redrawn).
-    pub fn fit(&mut self) -> bool {
-        self.surface.fit()
+    /// Measures its canvas ([`Surface::measure`]).
+    pub fn measure(&mut self) {
+        self.surface.measure();
+    }
+
+    /// Resizes the backing store as last measured; true when it changed (and must be redrawn).
+    pub fn resize(&mut self) -> bool {
+        self.surface.resize()
     }
 
     /// Draws every run's lane at time `tau`, resizing the canvas to the lanes first; a chain's

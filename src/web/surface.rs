@@ -12,6 +12,9 @@ pub struct Surface {
     pub ctx: CanvasRenderingContext2d,
     /// Device pixels per CSS pixel when last fitted.
     pub dpr: f64,
+    /// The backing store's size last measured: device pixels across and down, and the pixel
+    /// ratio they are for.
+    wanted: (u32, u32, f64),
 }
 
 /// The current `devicePixelRatio` (1 when there is no window or the value is odd).
@@ -35,16 +38,35 @@ impl Surface {
             canvas,
             ctx,
             dpr: 1.0,
+            wanted: (0, 0, 1.0),
         })
     }
 
     /// Sizes the backing store to CSS size × dpr. Returns true when it changed (a changed
     /// backing store is cleared by the browser, so everything on it must be redrawn).
     pub fn fit(&mut self) -> bool {
+        self.measure();
+        self.resize()
+    }
+
+    /// Measures the size the backing store should have for the canvas's CSS size now. That
+    /// lays the page out if anything changed since its last layout, and resizing a canvas is
+    /// such a change: several canvases are all measured first, then resized
+    /// ([`Surface::resize`]), for one layout instead of one each.
+    pub fn measure(&mut self) {
         let dpr = device_pixel_ratio();
         let css_w = f64::from(self.canvas.client_width().max(1));
         let css_h = f64::from(self.canvas.client_height().max(1));
-        let (w, h) = ((css_w * dpr).round() as u32, (css_h * dpr).round() as u32);
+        self.wanted = (
+            (css_w * dpr).round() as u32,
+            (css_h * dpr).round() as u32,
+            dpr,
+        );
+    }
+
+    /// Gives the backing store the size last measured; true when it changed.
+    pub fn resize(&mut self) -> bool {
+        let (w, h, dpr) = self.wanted;
         let changed = w != self.canvas.width() || h != self.canvas.height() || dpr != self.dpr;
         if changed {
             self.canvas.set_width(w);

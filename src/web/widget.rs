@@ -126,7 +126,13 @@ impl Widget {
                 .frame_within(now_ms, self.settings.speed, &mut budget_left(COMPUTE_MS))
                 || moved;
         let mut budget: PageBudget = Budget::new(page_clock, DRAW_MS);
-        let resized = self.scene.fit() | self.plots.iter_mut().fold(false, |r, p| p.fit() | r);
+        // Every canvas is measured before any is resized: one page layout, not one each.
+        self.scene.measure();
+        self.plots.iter_mut().for_each(PlotView::measure);
+        let resized = self
+            .plots
+            .iter_mut()
+            .fold(self.scene.resize(), |r, p| p.resize() | r);
         if !(moved || resized || self.dirty) {
             return self.redraw_stale(now_ms, &mut budget);
         }
