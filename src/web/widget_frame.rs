@@ -17,6 +17,9 @@ pub(super) const READOUT_MS: f64 = 150.0;
 /// most one of them per frame, so their analyses never pile up on one frame.
 const HISTORY_MS: f64 = 500.0;
 
+/// How often each plot of the present is redrawn at most while a figure grows (ms).
+const GROWING_MS: f64 = 100.0;
+
 /// The most time (ms of slices) one figure may be computed for: beyond it the figure stops
 /// where it has got and says so. A run past light speed under the adaptive method can be
 /// slow (its retarded times are searched for over a long lookback): figure 2.2's run (c).
@@ -84,9 +87,9 @@ impl Widget {
 
     /// Paused, or something changed: draws everything, except that plots of the whole
     /// recording (the costly ones: analyses, long series) after the first wait for the next
-    /// frames once the budget is spent. Playing or computing: every plot of the present, and
-    /// the stalest plot of the whole recording if it is due. Either way, a plot whose axes
-    /// must be redrawn (their text is what costs) waits, showing what it showed, once the
+    /// frames once the budget is spent. Playing: every plot of the present; computing: one of
+    /// them in turn. Either, and the stalest plot of the whole recording if it is due. Either
+    /// way, a plot whose axes must be redrawn (their text is what costs) waits, showing what it showed, once the
     /// frame's budget is spent and some plot's axes were redrawn in it: a figure just computed
     /// (every panel with new axes) appears over a few frames instead of freezing the page in
     /// one.
@@ -105,6 +108,12 @@ impl Widget {
             .filter(|(_, p)| p.is_history() && now_ms - p.drawn_ms() >= HISTORY_MS)
             .min_by(|a, b| a.1.drawn_ms().total_cmp(&b.1.drawn_ms()))
             .map(|(i, _)| i);
+        // While a figure grows (computed, not played), plots of the present take turns: one a
+        // frame, each at most every GROWING_MS. Redrawing every canvas every frame cost more
+        // than the slice (the browser copies each changed canvas for its compositor: 30-60 ms
+        // a frame for figure 2.2's 24 panels under 4x CPU throttling).
+        let growing = !all && !self.runner.playing();
+        let mut present_drawn = false;
         let view = self.runner.view();
         self.scene.draw(
             self.runner.runs(),
@@ -130,7 +139,9 @@ impl Widget {
             history_drawn |= history && due;
             let runs = self.runner.runs();
             let at = (now_ms, &self.theme);
-            if due || !history {
+            let waits = growing && (present_drawn || now_ms - plot.drawn_ms() < GROWING_MS);
+            if due || !(history || waits) {
+                present_drawn |= !history;
                 plot.draw(runs, &view, &self.selection, at, &mut axes)?;
             } else {
                 plot.refresh(runs, &view, &self.selection, at, &mut axes)?;
