@@ -7,6 +7,7 @@
 use crate::sample::Sample;
 use crate::trace::{Column, Trace};
 use std::io::{self, Write};
+use std::ops::Range;
 
 /// The columns of the one-mass models' CSV.
 const ONE_MASS: &[Column] = &[
@@ -95,42 +96,46 @@ pub fn write_sample_and(
 /// The CSV of a recorded trace: a header naming `columns`, then one row per recorded sample, each
 /// number in Rust's shortest round-trip form (parsing it gives back the exact `f64`).
 pub fn trace_csv(trace: &Trace, columns: &[Column]) -> String {
-    let names: Vec<&str> = columns.iter().map(|c| c.as_str()).collect();
-    let mut out: Vec<u8> = Vec::with_capacity(32 + trace.len() * columns.len() * 22);
-    let data: Vec<&[f64]> = columns.iter().map(|&c| trace.column(c)).collect();
-    let mut row = Vec::with_capacity(columns.len());
-    // Writing to a Vec cannot fail, and the CSV writer writes only ASCII.
-    let _ = write_header(&mut out, &names);
-    for i in 0..trace.len() {
-        row.clear();
-        row.extend(data.iter().map(|column| column[i]));
-        let _ = write_row(&mut out, &row);
-    }
-    String::from_utf8(out).unwrap_or_default()
+    trace_csv_rows(trace, columns, false, 0..trace.len())
 }
 
 /// The CSV of a recorded chain run, with the columns `springs simulate --model chain` writes:
-/// [`CHAIN_COLUMNS`], then [`ENERGY_SPLIT`]. A row records the masses' velocities and the
-/// conserved total, so the masses' energy is (v1² + v2²)/2 (Newtonian) and the spring's the
-/// total less it.
+/// [`CHAIN_COLUMNS`], then [`ENERGY_SPLIT`].
 pub fn chain_trace_csv(trace: &Trace) -> String {
-    let mut names: Vec<&str> = CHAIN_COLUMNS.iter().map(|c| c.as_str()).collect();
-    names.extend(ENERGY_SPLIT);
-    let data: Vec<&[f64]> = CHAIN_COLUMNS.iter().map(|&c| trace.column(c)).collect();
-    let (v1, v2, energy) = (
-        trace.column(Column::V1),
-        trace.column(Column::V2),
-        trace.column(Column::Energy),
-    );
-    let mut out: Vec<u8> = Vec::with_capacity(32 + trace.len() * names.len() * 22);
+    trace_csv_rows(trace, CHAIN_COLUMNS, true, 0..trace.len())
+}
+
+/// Rows `rows` of a trace's CSV (clamped to the trace), with the header when they start at
+/// row 0, so that a long CSV can be written in parts whose concatenation is the whole: the
+/// `columns`, then with `split` the chain's [`ENERGY_SPLIT`]. A chain's row records the
+/// masses' velocities and the conserved total, so the masses' energy is (v1² + v2²)/2
+/// (Newtonian) and the spring's the total less it.
+pub fn trace_csv_rows(
+    trace: &Trace,
+    columns: &[Column],
+    split: bool,
+    rows: Range<usize>,
+) -> String {
+    let rows = rows.start.min(trace.len())..rows.end.min(trace.len());
+    let mut names: Vec<&str> = columns.iter().map(|c| c.as_str()).collect();
+    if split {
+        names.extend(ENERGY_SPLIT);
+    }
+    let data: Vec<&[f64]> = columns.iter().map(|&c| trace.column(c)).collect();
+    let [v1, v2, energy] = [Column::V1, Column::V2, Column::Energy].map(|c| trace.column(c));
+    let mut out: Vec<u8> = Vec::with_capacity(32 + rows.len() * names.len() * 22);
     let mut row = Vec::with_capacity(names.len());
     // Writing to a Vec cannot fail, and the CSV writer writes only ASCII.
-    let _ = write_header(&mut out, &names);
-    for i in 0..trace.len() {
+    if rows.start == 0 {
+        let _ = write_header(&mut out, &names);
+    }
+    for i in rows {
         row.clear();
         row.extend(data.iter().map(|column| column[i]));
-        let masses = 0.5 * (v1[i] * v1[i] + v2[i] * v2[i]);
-        row.extend([masses, energy[i] - masses]);
+        if split {
+            let masses = 0.5 * (v1[i] * v1[i] + v2[i] * v2[i]);
+            row.extend([masses, energy[i] - masses]);
+        }
         let _ = write_row(&mut out, &row);
     }
     String::from_utf8(out).unwrap_or_default()
@@ -190,6 +195,34 @@ mod tests {
             Some("tau,x1,v1,p1,energy,x2,v2,p2,r1,r2")
         );
         assert!(text.lines().skip(1).all(|l| l.split(',').count() == 10));
+    }
+
+    #[test]
+    fn parts_of_rows_add_up_to_the_whole_csv_with_one_header() {
+        let trace = recorded(Model::Delayed, 40);
+        let columns = sample_columns(true);
+        let cuts = [0, 1, 7, 7, 30, 41, 60];
+        let parts = |csv: &dyn Fn(Range<usize>) -> String| -> String {
+            cuts.windows(2).map(|w| csv(w[0]..w[1])).collect()
+        };
+        let whole = trace_csv(&trace, columns);
+        assert_eq!(parts(&|r| trace_csv_rows(&trace, columns, false, r)), whole);
+        assert_eq!(whole.lines().count(), 1 + 41);
+        assert_eq!(
+            parts(&|r| trace_csv_rows(&trace, CHAIN_COLUMNS, true, r)),
+            chain_trace_csv(&trace)
+        );
+        assert_eq!(
+            trace_csv_rows(&trace, columns, false, 41..50),
+            "",
+            "past the end"
+        );
+        let (from, to) = (9, 3);
+        assert_eq!(
+            trace_csv_rows(&trace, columns, false, from..to),
+            "",
+            "a reversed range"
+        );
     }
 
     #[test]

@@ -25,9 +25,37 @@ export function fileName(chapter, what, ext) {
   return `relativistic-springs-${part}${slug ? `-${slug}` : ""}.${ext}`;
 }
 
-/** The CSV of run `run` of `widget`. */
+/** Rows of the first part of a CSV; later parts are sized to take about PART_MS each. */
+const FIRST_PART_ROWS = 2000;
+const PART_MS = 8;
+
+/** The exports under way, one after another (a widget writes one CSV at a time). */
+let queue = Promise.resolve();
+
+/**
+ * The CSV of run `run` of `widget` as it is now, resolving to a Blob: written in parts with a
+ * task between them, so that a long recording never blocks the page (issue 12).
+ */
 export function csvBlob(widget, run) {
-  return new Blob([widget.export_csv(run)], { type: "text/csv;charset=utf-8" });
+  const job = queue.then(() => csvParts(widget, run));
+  queue = job.catch(() => {});
+  return job;
+}
+
+async function csvParts(widget, run) {
+  widget.export_csv_start(run);
+  const parts = [];
+  let rows = FIRST_PART_ROWS;
+  for (;;) {
+    const start = performance.now();
+    const part = widget.export_csv_part(rows);
+    if (part === undefined) break;
+    parts.push(part);
+    const ms = performance.now() - start;
+    rows = Math.max(100, Math.min(1_000_000, Math.round((rows * PART_MS) / Math.max(ms, 0.5))));
+    await new Promise((resolve) => setTimeout(resolve, 0));
+  }
+  return new Blob(parts, { type: "text/csv;charset=utf-8" });
 }
 
 /** Plot `plot` of `widget` as an SVG document of the size it has on the page. */

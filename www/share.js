@@ -226,7 +226,7 @@ export function attachShare(root, widget, chapter, current, embedded, page) {
     } else if (action === "csv") {
       const run = Number(picker.value) || 0;
       const labels = widget.export_run_labels();
-      download(csvBlob(widget, run), fileName(chapter, labels.length > 1 ? labels[run] : "run", "csv"));
+      csvBlob(widget, run).then((blob) => download(blob, fileName(chapter, labels.length > 1 ? labels[run] : "run", "csv")));
     }
   });
   return bar;

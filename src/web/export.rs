@@ -14,9 +14,8 @@ use crate::charts::{
     draw, mark_clipped, nice_bounds, reduce_to_columns, ChartError, Figure, Theme,
 };
 
-use crate::csv::{chain_trace_csv, sample_columns, trace_csv};
-
 use super::chapter::PlotKind;
+use super::csv_export::CsvExport;
 #[cfg(test)]
 use super::display_units::UnitSystem;
 use super::ghosts::ghosted_figure;
@@ -64,10 +63,7 @@ pub fn png_size(css: (f64, f64), scale: f64) -> Result<(u32, u32), String> {
 /// The CSV of one run: the columns `springs simulate` writes for its model (the chain's with
 /// its energy split).
 pub fn run_csv(run: &Run) -> String {
-    if run.params().model == crate::params::Model::Chain {
-        return chain_trace_csv(run.trace());
-    }
-    trace_csv(run.trace(), sample_columns(run.params().is_two_mass()))
+    CsvExport::new(run).part(usize::MAX).unwrap_or_default()
 }
 
 /// Reduces every series of `fig` to a few points per column of a `width` px plot (the drawn
@@ -178,7 +174,7 @@ mod wasm {
     use super::super::chapter::PlotKind;
     use super::super::plot_figure::PanelAsk;
     use super::super::widget::Widget;
-    use super::{draw_plot, plot_svg, png_scale, png_size, run_csv, Shown};
+    use super::{draw_plot, plot_svg, png_scale, png_size, run_csv, Run, Shown};
 
     fn js_error(message: String) -> JsValue {
         js_sys::Error::new(&message).into()
@@ -189,19 +185,7 @@ mod wasm {
         /// Run `run` (0 = the main one; past the runs shown, the kept runs in the order kept)
         /// as CSV text, with the columns of `springs simulate`.
         pub fn export_csv(&self, run: usize) -> Result<String, JsValue> {
-            let runs = self.export_runs();
-            let kept = self.export_kept();
-            let count = runs.len();
-            let found = match run.checked_sub(count) {
-                None => runs.get(run),
-                Some(k) => kept.get(k).map(|k| &k.run),
-            };
-            found.map(run_csv).ok_or_else(|| {
-                js_error(format!(
-                    "run {run}: this widget has {count} runs and {} kept runs",
-                    kept.len()
-                ))
-            })
+            self.export_run(run).map(run_csv)
         }
 
         /// Plot `plot` (in page order) as an SVG document of `width` × `height` px, as shown now
@@ -277,6 +261,23 @@ mod wasm {
     }
 
     impl Widget {
+        /// Run `run` as [`Widget::export_csv`] numbers them, or why there is none.
+        pub(in crate::web) fn export_run(&self, run: usize) -> Result<&Run, JsValue> {
+            let runs = self.export_runs();
+            let kept = self.export_kept();
+            let count = runs.len();
+            let found = match run.checked_sub(count) {
+                None => runs.get(run),
+                Some(k) => kept.get(k).map(|k| &k.run),
+            };
+            found.ok_or_else(|| {
+                js_error(format!(
+                    "run {run}: this widget has {count} runs and {} kept runs",
+                    kept.len()
+                ))
+            })
+        }
+
         fn plot_asks(&self, plot: usize) -> Result<(PlotKind, Vec<PanelAsk>), JsValue> {
             let count = self.export_plot_kinds().len();
             self.export_plot(plot)

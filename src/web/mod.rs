@@ -7,6 +7,7 @@
 pub mod chain_shape;
 pub mod chapter;
 pub mod clock;
+pub mod csv_export;
 pub mod description;
 pub mod display_units;
 pub mod drag;

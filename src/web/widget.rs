@@ -53,6 +53,8 @@ pub struct Widget {
     pub(super) last_readout_ms: f64,
     /// Time spent computing the current figure (ms), against its limit.
     pub(super) computed_ms: f64,
+    /// A CSV export under way (written in parts).
+    pub(super) csv: Option<super::csv_export::CsvExport>,
     /// The state the page draws its controls from, its JSON and how often it has changed.
     pub(super) snapshot: Snapshot,
     json: String,
@@ -105,6 +107,7 @@ impl Widget {
             dirty: true,
             last_readout_ms: f64::NEG_INFINITY,
             computed_ms: 0.0,
+            csv: None,
             snapshot,
             json: String::new(),
             version: 0,
