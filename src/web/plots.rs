@@ -86,7 +86,9 @@ pub struct PlotView {
     pub recent: bool,
     /// The graph-anything plot's axes (its menus show them from the snapshot).
     pub xy: XyAxes,
-    legend_key: String,
+    /// The legend entries last shown (Debug-formatting them into a key cost the wasm its
+    /// string escaping code).
+    legend_shown: Vec<LegendEntry>,
     /// The units the page shows (set by the widget; zoom ranges are in them).
     pub units: UnitSystem,
     /// The kept runs drawn as ghosts (the widget's store, shared; set by the widget).
@@ -160,7 +162,7 @@ impl PlotView {
             log: false,
             recent: false,
             xy: XyAxes::default(),
-            legend_key: String::new(),
+            legend_shown: Vec::new(),
             drawn_ms: f64::NEG_INFINITY,
             stale: Stale::Full,
             units: UnitSystem::Natural,
@@ -346,7 +348,7 @@ impl PlotView {
         for p in &mut self.panels {
             p.restyle();
         }
-        self.legend_key.clear();
+        self.legend_shown.clear();
         self.mark(Stale::Full);
     }
 
@@ -427,11 +429,10 @@ impl PlotView {
     /// other ones; when only their state changed (a run hidden, a label) the elements are
     /// updated in place, so a legend button keeps the keyboard focus it was pressed with.
     fn show_legend(&mut self, entries: &[LegendEntry], theme: &Theme) -> Result<(), JsValue> {
-        let key = format!("{entries:?}");
-        if key == self.legend_key {
+        if entries == self.legend_shown.as_slice() && !entries.is_empty() {
             return Ok(());
         }
-        self.legend_key = key;
+        self.legend_shown = entries.to_vec();
         let list = self.legend.query_selector_all(":scope > *")?;
         let items: Vec<Element> = (0..list.length())
             .filter_map(|i| list.item(i).and_then(|n| n.dyn_into::<Element>().ok()))

@@ -37,7 +37,7 @@ impl Layout {
             "panels" => Ok(Layout::Panels),
             other => Err(SpringsError::invalid(
                 "layout",
-                format!("{other:?}"),
+                format!("\"{other}\""),
                 "must be overlay or panels",
             )),
         }

@@ -33,7 +33,7 @@ pub struct Settings {
 }
 
 fn invalid(name: &'static str, value: &str, allowed: &str) -> SpringsError {
-    SpringsError::invalid(name, format!("{value:?}"), allowed)
+    SpringsError::invalid(name, format!("\"{value}\""), allowed)
 }
 
 /// Parses a finite number as a person may type it (a Unicode minus, a leading "+", spaces, a
