@@ -11,6 +11,7 @@ pub mod charts;
 #[cfg(not(target_arch = "wasm32"))]
 pub mod cli;
 pub mod csv;
+pub mod csv_parts;
 pub mod dense_history;
 pub mod engines;
 pub mod error;

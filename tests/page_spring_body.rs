@@ -5,12 +5,12 @@
 #![cfg(not(target_arch = "wasm32"))]
 
 use relativistic_springs::analysis::delay_mode::constant_delay_root;
+use relativistic_springs::csv_parts::run_csv;
 use relativistic_springs::experiment::entry::Origin;
 use relativistic_springs::models::chain::Chain;
 use relativistic_springs::params::{Method, Model};
 use relativistic_springs::web::chapter::Chapter;
 use relativistic_springs::web::display_units::UnitSystem;
-use relativistic_springs::web::export::run_csv;
 use relativistic_springs::web::readout::run_readouts;
 use relativistic_springs::web::runner::Runner;
 use relativistic_springs::web::settings::Settings;

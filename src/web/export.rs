@@ -15,7 +15,6 @@ use crate::charts::{
 };
 
 use super::chapter::PlotKind;
-use super::csv_export::CsvExport;
 #[cfg(test)]
 use super::display_units::UnitSystem;
 use super::ghosts::ghosted_figure;
@@ -23,7 +22,6 @@ use super::kept_runs::KeptRuns;
 use super::plot_figure::PanelAsk;
 use super::runner::View;
 use super::selection::Pick;
-use crate::experiment::Run;
 
 /// Columns per pixel of an exported plot's width: finer than the page, so print stays smooth.
 const SVG_COLUMNS_PER_PX: u32 = 2;
@@ -58,12 +56,6 @@ pub fn png_size(css: (f64, f64), scale: f64) -> Result<(u32, u32), String> {
             css.0, css.1
         ))
     }
-}
-
-/// The CSV of one run: the columns `springs simulate` writes for its model (the chain's with
-/// its energy split).
-pub fn run_csv(run: &Run) -> String {
-    CsvExport::new(run).part(usize::MAX).unwrap_or_default()
 }
 
 /// Reduces every series of `fig` to a few points per column of a `width` px plot (the drawn
@@ -174,7 +166,9 @@ mod wasm {
     use super::super::chapter::PlotKind;
     use super::super::plot_figure::PanelAsk;
     use super::super::widget::Widget;
-    use super::{draw_plot, plot_svg, png_scale, png_size, run_csv, Run, Shown};
+    use super::{draw_plot, plot_svg, png_scale, png_size, Shown};
+    use crate::csv_parts::run_csv;
+    use crate::experiment::Run;
 
     fn js_error(message: String) -> JsValue {
         js_sys::Error::new(&message).into()
@@ -289,6 +283,7 @@ mod wasm {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::experiment::Run;
 
     use crate::web::selection::all;
 

@@ -54,7 +54,7 @@ pub struct Widget {
     /// Time spent computing the current figure (ms), against its limit.
     pub(super) computed_ms: f64,
     /// A CSV export under way (written in parts).
-    pub(super) csv: Option<super::csv_export::CsvExport>,
+    pub(super) csv: Option<crate::csv_parts::CsvExport>,
     /// The state the page draws its controls from, its JSON and how often it has changed.
     pub(super) snapshot: Snapshot,
     json: String,
