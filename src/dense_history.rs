@@ -3,9 +3,12 @@
 //! steps no lookback can reach.
 
 use crate::history::{Point, PreHistory};
+use crate::path_bounds::{BlockSpans, Stretch, BLOCK};
 use crate::retarded::Past;
 use std::cell::Cell;
 use std::collections::VecDeque;
+
+mod search;
 
 /// Most steps one dense history may hold. A segment is 64 bytes, so this is 64 MiB per mass,
 /// the same budget as the fixed grid's [`crate::history::MAX_HISTORY_POINTS`] nodes of 16 bytes.
@@ -65,6 +68,10 @@ pub struct DenseHistory {
     /// Index into `segs` of the segment the last evaluation used: retarded times move forward,
     /// so the next evaluation almost always lands in it or the next one.
     cursor: Cell<usize>,
+    /// Steps forgotten so far: the absolute index of `segs[0]`.
+    base: u64,
+    /// Position bounds of blocks of steps, for the backward search past light speed.
+    blocks: BlockSpans,
     x0: f64,
     /// Velocity before s = 0.
     pre_v: f64,
@@ -87,6 +94,8 @@ impl DenseHistory {
         DenseHistory {
             segs: VecDeque::with_capacity(256),
             cursor: Cell::new(0),
+            base: 0,
+            blocks: BlockSpans::default(),
             x0,
             pre_v: match before {
                 PreHistory::UniformMotion => v0,
@@ -121,7 +130,7 @@ impl DenseHistory {
 
     /// Bytes held by the stored steps (the queue's capacity).
     pub fn bytes(&self) -> usize {
-        self.segs.capacity() * std::mem::size_of::<Segment>()
+        self.segs.capacity() * std::mem::size_of::<Segment>() + self.blocks.bytes()
     }
 
     /// Largest |x| over the whole run.
@@ -147,7 +156,11 @@ impl DenseHistory {
         if start.v.abs() >= 1.0 || end.v.abs() >= 1.0 {
             self.last_fast = seg.end();
         }
+        let index = self.base + self.segs.len() as u64;
         self.segs.push_back(seg);
+        if index % BLOCK == BLOCK - 1 {
+            self.complete_block(index);
+        }
         self.peak_len = self.peak_len.max(self.segs.len());
         true
     }
@@ -158,6 +171,9 @@ impl DenseHistory {
         let n = self.segs.len();
         if self.cursor.get() >= n {
             self.cursor.set(n.saturating_sub(1));
+        }
+        if seg.is_some() {
+            self.blocks.uncomplete(self.base + n as u64);
         }
         seg
     }
@@ -170,6 +186,8 @@ impl DenseHistory {
             dropped += 1;
         }
         if dropped > 0 {
+            self.base += dropped as u64;
+            self.blocks.forget_before(self.base);
             self.forgot_any = true;
             self.cursor.set(self.cursor.get().saturating_sub(dropped));
         }
@@ -254,6 +272,16 @@ impl Past for DenseHistory {
             return Point { a: 0.0, ..p };
         }
         seg.eval(s)
+    }
+
+    const BOUNDED: bool = true;
+
+    fn certified_back(&self, t: f64, x_test: f64, s: f64) -> f64 {
+        self.out_of_reach_back(t, x_test, s)
+    }
+
+    fn stretch_before(&self, s: f64) -> Stretch {
+        self.stretch_ending_at(s)
     }
 
     fn spacing(&self) -> f64 {

@@ -26,6 +26,7 @@ pub mod models;
 pub mod number;
 pub mod order;
 pub mod params;
+pub mod path_bounds;
 pub mod quantity;
 pub mod resample;
 pub mod retarded;

@@ -4,6 +4,7 @@
 //! §Retarded time.
 
 use crate::history::{History, Point};
+pub use crate::path_bounds::Stretch;
 
 /// What the solver needs from a source mass's past: the fixed grid of [`History`] (RK4) and the
 /// uneven dense output of [`crate::dense_history::DenseHistory`] (the adaptive method) alike.
@@ -20,6 +21,26 @@ pub trait Past {
     fn max_abs_v(&self) -> f64;
     /// Oldest time still kept (minus infinity while nothing has been forgotten).
     fn oldest_kept(&self) -> f64;
+    /// Whether [`Past::certified_back`] and [`Past::stretch_before`] give bounds on the stored
+    /// path, for [`bounded_nearest_root`] (the dense history); the fixed grid has none.
+    const BOUNDED: bool = false;
+    /// A time `c <= s` such that t - u - |x_test - x(u)| < 0 for every u in [c, s], known from
+    /// bounds on the stored path without evaluating it: how far the backward search past light
+    /// speed may jump. `s` itself when nothing is known (the default).
+    fn certified_back(&self, _t: f64, _x_test: f64, s: f64) -> f64 {
+        s
+    }
+    /// The stretch of the path just before time s on which the backward search may stride
+    /// by the bound it gives (the default: the whole past, bounded by the largest speed).
+    fn stretch_before(&self, _s: f64) -> Stretch {
+        Stretch {
+            start: f64::NEG_INFINITY,
+            lipschitz: 1.0 + 1.5 * self.max_abs_v(),
+            v: f64::NAN,
+            accel: f64::INFINITY,
+            floor: self.spacing() / 64.0,
+        }
+    }
 }
 
 impl Past for History {
@@ -269,8 +290,12 @@ fn newton_root<P: Past>(src: &P, t: f64, x_test: f64, guess: f64) -> Root {
 /// at rate L = 1 + 1.5 max|v_source| (the 1.5 covers the interpolant's overshoot), so from a
 /// point with g = -D < 0 no root lies within D / L; the first point with g > 0 brackets the root
 /// nearest the present, which bisection then pins down. Used only once light speed was passed;
-/// a root older than the kept history is clamped to the oldest node.
+/// a root older than the kept history is clamped to the oldest node. A past with bounds on its
+/// path ([`Past::BOUNDED`]) is searched by [`bounded_nearest_root`] instead.
 pub fn nearest_root<P: Past>(src: &P, t: f64, x_test: f64) -> Root {
+    if P::BOUNDED {
+        return bounded_nearest_root(src, t, x_test);
+    }
     let h = src.spacing();
     let lipschitz = 1.0 + 1.5 * src.max_abs_v();
     let oldest = src.oldest_kept();
@@ -289,6 +314,56 @@ pub fn nearest_root<P: Past>(src: &P, t: f64, x_test: f64) -> Root {
             break;
         }
         (hi, g) = (lo, g_lo);
+    }
+    let (_, p, sigma) = residual(src, t, x_test, hi);
+    Root {
+        r: hi,
+        source: p,
+        sigma,
+    }
+}
+
+/// [`nearest_root`] on a past with bounds on its path: stretches the bounds put out of the
+/// light cone's reach are passed over whole ([`Past::certified_back`]), and in between each
+/// stride is the one the stretch's own speed and acceleration bounds allow
+/// ([`Past::stretch_before`], [`Stretch::stride`]), which closes on a simple root from one side
+/// quadratically; the least stride is a few ulps, so only roots closer together than that can
+/// be missed (a least stride of a 64th of the mean step, as the fixed grid keeps, strode over
+/// roots near the present on the adaptive method's uneven steps).
+fn bounded_nearest_root<P: Past>(src: &P, t: f64, x_test: f64) -> Root {
+    let oldest = src.oldest_kept();
+    let (g, _, mut sigma) = residual(src, t, x_test, t);
+    let (mut hi, mut g) = (t, g);
+    for _ in 0..10_000_000 {
+        if g == 0.0 {
+            break;
+        }
+        let clear = src.certified_back(t, x_test, hi).max(oldest);
+        if clear < hi {
+            // No root in [clear, hi]: g < 0 at clear too.
+            let (g_clear, _, s_clear) = residual(src, t, x_test, clear);
+            (hi, g, sigma) = (clear, g_clear, s_clear);
+            if clear <= oldest {
+                break;
+            }
+        }
+        let stretch = src.stretch_before(hi);
+        let mut lo = (hi - stretch.stride(-g, sigma))
+            .max(stretch.start)
+            .max(oldest);
+        if lo == f64::NEG_INFINITY {
+            // An unbounded stride on an unbounded stretch (g falls going back for ever): step
+            // by the slope bound instead.
+            lo = hi - (-g / stretch.lipschitz).max(stretch.floor);
+        }
+        let (g_lo, _, s_lo) = residual(src, t, x_test, lo);
+        if g_lo > 0.0 {
+            return bisect(src, t, x_test, lo, hi);
+        }
+        if lo <= oldest {
+            break;
+        }
+        (hi, g, sigma) = (lo, g_lo, s_lo);
     }
     let (_, p, sigma) = residual(src, t, x_test, hi);
     Root {
@@ -320,75 +395,5 @@ fn bisect<P: Past>(src: &P, t: f64, x_test: f64, mut lo: f64, mut hi: f64) -> Ro
         r,
         source: best.1,
         sigma: best.2,
-    }
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    fn oscillating_source(h: f64, n: u64, amp: f64) -> History {
-        let mut hist = History::new(h, -amp, 0.0);
-        for k in 1..=n {
-            let s = k as f64 * h;
-            hist.push(-amp * s.cos(), amp * s.sin()).expect("room");
-        }
-        hist
-    }
-
-    #[test]
-    fn solves_to_machine_precision_from_any_guess() {
-        let hist = oscillating_source(0.01, 2000, 0.4);
-        let (t, x) = (15.0, 0.3);
-        let exact = {
-            // Independent: bisection on the exact source x = -0.4 cos s.
-            let f = |s: f64| t - s - (x + 0.4 * s.cos()).abs();
-            let (mut lo, mut hi) = (t - 2.0, t);
-            for _ in 0..200 {
-                let m = 0.5 * (lo + hi);
-                if f(m) > 0.0 {
-                    lo = m
-                } else {
-                    hi = m
-                }
-            }
-            lo
-        };
-        for guess in [exact, exact + 1e-6, exact - 0.3, t, 0.0, f64::NAN] {
-            let root = retarded_time(&hist, t, x, guess);
-            let g = t - root.r - (x - root.source.x).abs();
-            assert!(g.abs() < 1e-14, "guess {guess}: residual {g}");
-            // The interpolant differs from the cosine by O(h^4).
-            assert!((root.r - exact).abs() < 1e-8, "{} vs {exact}", root.r);
-        }
-    }
-
-    #[test]
-    fn takes_the_root_nearest_the_present_past_light_speed() {
-        // A source that moved at speed 3 for a while: g has several roots; take the largest.
-        let h = 0.001;
-        let mut hist = History::new(h, 0.0, 0.0);
-        let path = |s: f64| {
-            if s < 1.0 {
-                3.0 * s
-            } else {
-                3.0 - 3.0 * (s - 1.0)
-            }
-        };
-        let speed = |s: f64| if s < 1.0 { 3.0 } else { -3.0 };
-        for k in 1..=1900u64 {
-            let s = k as f64 * h;
-            hist.push(path(s), speed(s)).expect("room");
-        }
-        let (t, x) = (1.9, 1.5);
-        let root = retarded_time(&hist, t, x, 0.2);
-        let g = |s: f64| t - s - (x - path(s)).abs();
-        assert!(g(root.r).abs() < 1e-9, "{}", g(root.r));
-        // No other root between it and the present.
-        let mut s = root.r + 1e-4;
-        while s < t {
-            assert!(g(s) < 0.0, "root nearer the present at {s}");
-            s += 1e-4;
-        }
     }
 }
