@@ -53,6 +53,8 @@ pub struct Widget {
     pub(super) last_readout_ms: f64,
     /// Time spent computing the current figure (ms), against its limit.
     pub(super) computed_ms: f64,
+    /// Which half of the plots of the present a playing frame redraws (0 or 1, in turn).
+    pub(super) turn: usize,
     /// A CSV export under way (written in parts).
     pub(super) csv: Option<crate::csv_parts::CsvExport>,
     /// The state the page draws its controls from, its JSON and how often it has changed.
@@ -107,6 +109,7 @@ impl Widget {
             dirty: true,
             last_readout_ms: f64::NEG_INFINITY,
             computed_ms: 0.0,
+            turn: 0,
             csv: None,
             snapshot,
             json: String::new(),
@@ -142,7 +145,7 @@ impl Widget {
         self.draw_frame(now_ms, resized, &mut budget)
     }
 
-    /// Whether the model is playing.    /// Whether the model is playing.
+    /// Whether the model is playing.
     pub fn playing(&self) -> bool {
         self.runner.playing()
     }

@@ -114,6 +114,13 @@ impl Widget {
         // a frame for figure 2.2's 24 panels under 4x CPU throttling).
         let growing = !all && !self.runner.playing();
         let mut present_drawn = false;
+        // While playing, the plots of the present take turns too: half of them a frame, each
+        // every other frame (30 times a second at 60 frames a second), while the scene moves
+        // every frame. Redrawing every plot every frame was half of chapter 4's frame (7
+        // panels beside two runs stepping), and its frames ran to 14-18 ms at the 95th
+        // percentile against the 8 ms the other chapters keep.
+        let turns = !all && self.runner.playing();
+        self.turn ^= 1;
         let view = self.runner.view();
         self.scene.draw(
             self.runner.runs(),
@@ -129,6 +136,8 @@ impl Widget {
         let n = self.plots.len();
         let start = self.plots.iter().position(|p| p.stale() == Stale::Full);
         for i in (0..n).map(|k| (k + start.unwrap_or(0)) % n) {
+            // The plot's place among the plots of the present, which sets its turn.
+            let rank = self.plots[..i].iter().filter(|p| !p.is_history()).count();
             let plot = &mut self.plots[i];
             let history = plot.is_history();
             let due = all || stalest == Some(i) || plot.stale() == Stale::Full;
@@ -139,7 +148,8 @@ impl Widget {
             history_drawn |= history && due;
             let runs = self.runner.runs();
             let at = (now_ms, &self.theme);
-            let waits = growing && (present_drawn || now_ms - plot.drawn_ms() < GROWING_MS);
+            let waits = (growing && (present_drawn || now_ms - plot.drawn_ms() < GROWING_MS))
+                || (turns && !history && rank % 2 != self.turn);
             if due || !(history || waits) {
                 present_drawn |= !history;
                 plot.draw(runs, &view, &self.selection, at, &mut axes)?;

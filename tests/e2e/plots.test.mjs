@@ -229,3 +229,55 @@ test('the spacetime diagram shows the whole run up to the cursor, or its last pe
   assert.deepEqual(real(problems), []);
   await context.close();
 });
+
+test('while playing, the plots of the present take turns: each redrawn every other frame, the scene every frame', async () => {
+  // Chapter 4 (two runs, four plots, seven panels: the heaviest live chapter), its frames driven
+  // by hand at 60 a second. A canvas redrawn is cleared first: each canvas's clearRect calls
+  // (the scene's background filled): each canvas's clearRect and fillRect calls are counted.
+  const { page, problems, context } = await openPage(site.browser, `${site.origin}/?chapter=4`, { viewport: { width: 1366, height: 900 } });
+  await waitReady(page);
+  const counts = await page.evaluate(() => {
+    const w = window.relativisticSprings.widget('4');
+    w.set_playing(false);
+    const root = document.querySelector('[data-widget="4"]');
+    const counted = (canvas) => {
+      const ctx = canvas.getContext('2d');
+      const seen = { n: 0 };
+      for (const name of ['clearRect', 'fillRect']) {
+        const call = ctx[name];
+        ctx[name] = function (...args) { seen.n += 1; return call.apply(this, args); };
+      }
+      return seen;
+    };
+    const figures = [...root.querySelectorAll('figure[data-plot-kind]')];
+    let t = 1000;
+    w.frame(t);
+    w.set_playing(true);
+    for (let k = 0; k < 10; k += 1) w.frame((t += 1000 / 60)); // past the first frames' full draw
+    const scene = counted(root.querySelector('canvas.scene'));
+    const plots = figures.map((f) => [...f.querySelectorAll('canvas.series')].map(counted));
+    const drawn = figures.map(() => 0);
+    const frames = 20;
+    for (let k = 0; k < frames; k += 1) {
+      const before = plots.map((p) => p.reduce((n, c) => n + c.n, 0));
+      w.frame((t += 1000 / 60));
+      plots.forEach((p, i) => { if (p.reduce((n, c) => n + c.n, 0) > before[i]) drawn[i] += 1; });
+    }
+    w.set_playing(false);
+    return { frames, scene: scene.n, drawn, kinds: figures.map((f) => f.dataset.plotKind) };
+  });
+  const report = JSON.stringify(counts);
+  assert.ok(counts.scene >= counts.frames, `the scene is drawn every frame: ${report}`);
+  // The positions and the graph are plots of the present: each drawn in every other frame (one
+  // more now and then, when its axes were left for a later frame). The energy split and the
+  // growth plot show the whole recording: at most one each in 20 frames (twice a second).
+  const drawn = Object.fromEntries(counts.kinds.map((k, i) => [k, counts.drawn[i]]));
+  for (const kind of ['position', 'graph']) {
+    assert.ok(drawn[kind] >= 9 && drawn[kind] <= 12, `${kind} drawn in ${drawn[kind]} of ${counts.frames} frames: ${report}`);
+  }
+  for (const kind of ['energy-split', 'growth']) {
+    assert.ok(drawn[kind] <= 1, `${kind} drawn in ${drawn[kind]} of ${counts.frames} frames: ${report}`);
+  }
+  assert.deepEqual(real(problems), []);
+  await context.close();
+});
