@@ -83,8 +83,14 @@ for (const chapter of CHAPTERS) {
     assert.equal(await page.getAttribute(`${W(chapter.id)} [data-preset="${chapter.preset}"]`, 'aria-pressed'), 'true');
     assert.match(page.url(), new RegExp(`preset=${chapter.preset.replace('.', '\\.')}`));
     if (chapter.note) assert.match(await page.textContent(`${W(chapter.id)} [data-show="note"]`), chapter.note);
-    await page.waitForTimeout(200);
-    for (const c of await canvasReport(page)) assert.ok(c.drawn, `after the preset, canvas ${c.id} is drawn`);
+    // A preset's figure is computed a slice a frame and its plots drawn in turns as it grows
+    // (issue 12.5), so its new panels are drawn over a few frames: each within 5 s.
+    let report = await canvasReport(page);
+    for (const start = Date.now(); report.some((c) => !c.drawn) && Date.now() - start < 5000;) {
+      await page.waitForTimeout(100);
+      report = await canvasReport(page);
+    }
+    for (const c of report) assert.ok(c.drawn, `after the preset, canvas ${c.id} is drawn`);
     await page.screenshot({ path: `${SCREENSHOTS}/chapter-${chapter.id}-preset.png`, fullPage: true });
 
     // Bad input: a message beside the control, and the last good run keeps going.
