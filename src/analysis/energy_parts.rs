@@ -85,33 +85,40 @@ pub fn kinetic(p: f64, relativistic: bool) -> f64 {
     }
 }
 
-/// The energy parts of a run of `params` in state `s`.
-pub fn energy_parts(params: &Params, s: &Sample) -> EnergyParts {
+/// The kinetic energies of the masses (mass 2's for two-mass models) and the spring's energy
+/// in state `s`, the one place they are computed.
+fn values(params: &Params, s: &Sample) -> (f64, Option<f64>, f64) {
     let relativistic = params.model.is_relativistic();
     let k1 = kinetic(s.p1, relativistic);
-    let part = |kind, value| EnergyPart { kind, value };
     if !params.model.is_two_mass() {
-        let spring = 0.5 * s.x1 * s.x1;
-        return EnergyParts {
-            parts: vec![
-                part(PartKind::Kinetic(1), k1),
-                part(PartKind::Spring, spring),
-            ],
-        };
+        return (k1, None, 0.5 * s.x1 * s.x1);
     }
     let k2 = kinetic(s.p2, relativistic);
     let spring = match params.model {
-        // The recorded energy is the chain's conserved total (masses, beads and segments).
+        // The chain records its total (masses and spring); the spring holds the rest.
         Model::Chain => (s.energy - k1 - k2).max(0.0),
+        // Model R: the spring's energy as if it were the stretch now, (x1 - x2)^2 / 2.
         _ => 0.5 * (s.x1 - s.x2).powi(2),
     };
-    EnergyParts {
-        parts: vec![
-            part(PartKind::Kinetic(1), k1),
-            part(PartKind::Kinetic(2), k2),
-            part(PartKind::Spring, spring),
-        ],
-    }
+    (k1, Some(k2), spring)
+}
+
+/// The energy parts of a run of `params` in state `s`.
+pub fn energy_parts(params: &Params, s: &Sample) -> EnergyParts {
+    let part = |kind, value| EnergyPart { kind, value };
+    let (k1, k2, spring) = values(params, s);
+    let mut parts = vec![part(PartKind::Kinetic(1), k1)];
+    parts.extend(k2.map(|k2| part(PartKind::Kinetic(2), k2)));
+    parts.push(part(PartKind::Spring, spring));
+    EnergyParts { parts }
+}
+
+/// The spring's energy and the total in state `s`, as [`energy_parts`] gives them (the same
+/// sums), without building the parts: for the plots of a whole recording, which read every
+/// row (allocating the parts of each row was most of chapter 4's energy plot).
+pub fn spring_and_total(params: &Params, s: &Sample) -> (f64, f64) {
+    let (k1, k2, spring) = values(params, s);
+    (spring, k2.map_or(k1, |k2| k1 + k2) + spring)
 }
 
 /// The sample recorded in row `row` of `trace` (the last row if `row` is past the end; the
@@ -145,7 +152,7 @@ pub fn energy_parts_at(params: &Params, trace: &Trace, row: usize) -> EnergyPart
 /// scale must hold.
 pub fn largest_total(params: &Params, trace: &Trace, rows: usize) -> f64 {
     (0..rows.min(trace.len()))
-        .map(|row| energy_parts_at(params, trace, row).total())
+        .map(|row| spring_and_total(params, &sample_at_row(trace, row)).1)
         .filter(|e| e.is_finite())
         .fold(0.0, f64::max)
 }
@@ -163,6 +170,38 @@ mod tests {
         assert!((slow / 5e-19 - 1.0).abs() < 1e-12, "{slow:e}");
         assert_eq!(kinetic(0.3, false), 0.5 * 0.09);
         assert_eq!(kinetic(-0.3, false), kinetic(0.3, false));
+    }
+
+    #[test]
+    fn the_spring_and_the_total_are_those_of_the_parts() {
+        for model in [
+            Model::Classical,
+            Model::Relativistic,
+            Model::Delayed,
+            Model::Combined,
+            Model::Chain,
+        ] {
+            let params = Params {
+                model,
+                ..Params::default()
+            };
+            let s = Sample {
+                x1: 0.3,
+                p1: -0.7,
+                x2: -0.2,
+                p2: 1.9,
+                energy: 2.5,
+                ..Sample::default()
+            };
+            let parts = energy_parts(&params, &s);
+            let spring = parts.get(PartKind::Spring).expect("a spring part");
+            assert_eq!(
+                spring_and_total(&params, &s),
+                (spring, parts.total()),
+                "{model:?}"
+            );
+            assert_eq!(parts.parts.len(), if model.is_two_mass() { 3 } else { 2 });
+        }
     }
 
     #[test]

@@ -4,7 +4,7 @@
 //! Plain numbers, no browser: tested natively; the energy split itself is the core's
 //! (`analysis::energy_parts`).
 
-use crate::analysis::energy_parts::energy_parts_at;
+use crate::analysis::energy_parts::{sample_at_row, spring_and_total};
 use crate::params::Params;
 use crate::trace::Trace;
 
@@ -136,7 +136,7 @@ impl TotalTracker {
         }
         self.scanned = self.scanned.min(trace.len());
         for row in self.scanned..trace.len() {
-            let total = energy_parts_at(params, trace, row).total();
+            let total = spring_and_total(params, &sample_at_row(trace, row)).1;
             if total.is_finite() {
                 self.largest = self.largest.max(total);
             }

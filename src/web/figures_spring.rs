@@ -6,7 +6,7 @@
 
 use crate::analysis::crossings::envelope as turning_envelope;
 use crate::analysis::delay_mode::constant_delay_root;
-use crate::analysis::energy_parts::{energy_parts_at, PartKind};
+use crate::analysis::energy_parts::{sample_at_row, spring_and_total};
 use crate::charts::{self, line_figure, Curve, Figure, Marker, Series, SeriesStyle};
 use crate::experiment::Run;
 use crate::params::Model;
@@ -24,11 +24,10 @@ fn split_columns(run: &Run, end: usize) -> [(Vec<f64>, Vec<f64>); 3] {
     let mut spring = Vec::with_capacity(end);
     let mut total = Vec::with_capacity(end);
     for row in 0..end {
-        let parts = energy_parts_at(params, trace, row);
-        let k = parts.total() - parts.get(PartKind::Spring).unwrap_or(0.0);
-        masses.push(k);
-        spring.push(parts.get(PartKind::Spring).unwrap_or(0.0));
-        total.push(parts.total());
+        let (u, e) = spring_and_total(params, &sample_at_row(trace, row));
+        masses.push(e - u);
+        spring.push(u);
+        total.push(e);
     }
     [
         history(taus, &masses),
