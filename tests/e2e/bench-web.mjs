@@ -5,7 +5,8 @@
 //     with everything the plots offer on (a crosshair on every time plot, the log scale on every
 //     plot that has one, a zoomed position plot); then figure 2.2 (three runs) in its panels,
 //     21 panels in all, playing through its recording with the same on;
-//     then chapter 4's two models (the chain of 256 beads) playing live at 20 τ per second;
+//     then chapter 4's two models (the chain of 256 beads) playing live at 20 τ per second, its
+//     frames called back to back and then paced by the page's own animation loop;
 //  2. figure 2.2 recomputed (three runs of 35 000 steps) when a control changes, plus the
 //     first frame that shows it;
 //  3. the core's steps per second in wasm on the native benchmark's workloads;
@@ -135,6 +136,39 @@ try {
     console.log(`chapter 4 (${result.runs} runs: model R and the chain, N = 256, L = ${result.L}, dt = ${result.dt}, live at 20 τ/s, plots 800 px wide)`);
     console.log(`  per-frame script time over ${FRAMES} frames: median ${result.p50.toFixed(2)} ms, p95 ${result.p95.toFixed(2)} ms, max ${result.max.toFixed(2)} ms (target p95 < 8 ms); reached τ = ${result.tau.toFixed(2)} of ${result.asked.toFixed(2)} asked`);
     await page.screenshot({ path: 'target/e2e/bench-chapter-4.png', fullPage: true });
+    await context.close();
+  }
+
+  // 1c. Chapter 4 again, paced by the page's own requestAnimationFrame loop instead of frames
+  //     called back to back: each frame's canvases are painted before the next (called back to
+  //     back, the browser defers their painting and charges a few frames with all of it, the
+  //     200-300 ms maxima of 1b). The widget's frame() is wrapped to time each call the loop makes.
+  {
+    const { page, context } = await open('4');
+    const result = await page.evaluate(async ({ frames }) => {
+      const w = window.relativisticSprings.widget('4');
+      w.set_playing(false);
+      w.set_param('N', '256');
+      w.set_param('speed', '20');
+      const times = [];
+      const frame = w.frame;
+      w.frame = function timed(t) {
+        const t0 = performance.now();
+        frame.call(this, t);
+        times.push(performance.now() - t0);
+      };
+      w.set_playing(true);
+      const start = performance.now();
+      while (times.length < frames) await new Promise((ok) => requestAnimationFrame(ok));
+      const seconds = (performance.now() - start) / 1000;
+      w.set_playing(false);
+      delete w.frame;
+      times.sort((a, b) => a - b);
+      const q = (p) => times[Math.min(times.length - 1, Math.floor(p * times.length))];
+      return { tau: w.tau(), asked: seconds * 20, seconds, p50: q(0.5), p95: q(0.95), max: times[times.length - 1], over: times.filter((t) => t > 8).length };
+    }, { frames: FRAMES });
+    console.log(`chapter 4 in the page's own animation loop (${FRAMES} frames in ${result.seconds.toFixed(2)} s)`);
+    console.log(`  per-frame script time: median ${result.p50.toFixed(2)} ms, p95 ${result.p95.toFixed(2)} ms, max ${result.max.toFixed(2)} ms, ${result.over} frames over 8 ms (target p95 < 8 ms); reached τ = ${result.tau.toFixed(2)} of ${result.asked.toFixed(2)} asked`);
     await context.close();
   }
 
