@@ -227,6 +227,11 @@ impl PlotView {
         }
     }
 
+    /// How many panels it has (0 before its first drawing).
+    pub fn panel_count(&self) -> usize {
+        self.panels.len()
+    }
+
     /// Panel `panel`, if it exists.
     pub fn panel(&self, panel: usize) -> Option<&PanelView> {
         self.panels.get(panel)

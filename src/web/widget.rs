@@ -51,10 +51,12 @@ pub struct Widget {
     /// Something changed that the canvases do not show yet.
     pub(super) dirty: bool,
     pub(super) last_readout_ms: f64,
+    /// When the scene was last drawn (ms; it waits between frames while a figure grows).
+    pub(super) scene_drawn_ms: f64,
+    /// The plot of the present whose turn to be redrawn comes next in a busy frame.
+    pub(super) present_turn: usize,
     /// Time spent computing the current figure (ms), against its limit.
     pub(super) computed_ms: f64,
-    /// Which half of the plots of the present a playing frame redraws (0 or 1, in turn).
-    pub(super) turn: usize,
     /// A CSV export under way (written in parts).
     pub(super) csv: Option<crate::csv_parts::CsvExport>,
     /// The state the page draws its controls from, its JSON and how often it has changed.
@@ -108,8 +110,9 @@ impl Widget {
             layout_bar,
             dirty: true,
             last_readout_ms: f64::NEG_INFINITY,
+            scene_drawn_ms: f64::NEG_INFINITY,
+            present_turn: 0,
             computed_ms: 0.0,
-            turn: 0,
             csv: None,
             snapshot,
             json: String::new(),

@@ -20,6 +20,14 @@ const HISTORY_MS: f64 = 500.0;
 /// How often each plot of the present is redrawn at most while a figure grows (ms).
 const GROWING_MS: f64 = 100.0;
 
+/// Most panels of the plots of the present one frame redraws while playing (one plot at
+/// least), in turn round the page; the others keep their picture until a later frame. Each
+/// redrawn canvas is copied by the browser for its compositor: playing figure 2.2 while it
+/// computed redrew 6-16 of its 49 canvases a frame, and Canvas2DResourceProvider's copies
+/// took 12-21 ms of a frame's 30 ms of CPU (Chromium trace at 1x). Chapter 4's position
+/// (two panels) and graph are then each redrawn every other frame, 30 times a second.
+const PRESENT_PANELS: usize = 2;
+
 /// The most time (ms of slices) one figure may be computed for: beyond it the figure stops
 /// where it has got and says so. A run past light speed under the adaptive method can be
 /// slow (its retarded times are searched for over a long lookback): figure 2.2's run (c).
@@ -38,6 +46,35 @@ impl Widget {
 }
 
 impl Widget {
+    /// The plots of the present whose turn it is to be redrawn in a busy frame, as bits by
+    /// index: in turn round the page from the one after the last drawn, as many as
+    /// [`PRESENT_PANELS`] panels hold, one at least; while a figure grows, one plot, and only
+    /// once it is [`GROWING_MS`] old.
+    fn present_turns(&mut self, now_ms: f64, growing: bool) -> u64 {
+        let n = self.plots.len().min(64);
+        let (mut panels, mut turns) = (0, 0u64);
+        for k in 0..n {
+            let i = (self.present_turn + k) % n;
+            let plot = &self.plots[i];
+            if plot.is_history() {
+                continue;
+            }
+            let more = plot.panel_count().max(1);
+            let full = if growing {
+                panels > 0 || now_ms - plot.drawn_ms() < GROWING_MS
+            } else {
+                panels > 0 && panels + more > PRESENT_PANELS
+            };
+            if full {
+                break;
+            }
+            panels += more;
+            turns |= 1 << i;
+            self.present_turn = i + 1;
+        }
+        turns
+    }
+
     /// A slice of the figure being computed, if one is; true if it computed anything (once it
     /// is done, the whole figure is due).
     pub(super) fn work(&mut self) -> bool {
@@ -85,14 +122,14 @@ impl Widget {
         Ok(())
     }
 
-    /// Paused, or something changed: draws everything, except that plots of the whole
-    /// recording (the costly ones: analyses, long series) after the first wait for the next
-    /// frames once the budget is spent. Playing: every plot of the present; computing: one of
-    /// them in turn. Either, and the stalest plot of the whole recording if it is due. Either
-    /// way, a plot whose axes must be redrawn (their text is what costs) waits, showing what it showed, once the
-    /// frame's budget is spent and some plot's axes were redrawn in it: a figure just computed
-    /// (every panel with new axes) appears over a few frames instead of freezing the page in
-    /// one.
+    /// Paused, or something changed: draws everything, except that the plots after the first
+    /// wait for the next frames once the budget is spent (a figure just computed, every panel
+    /// with new axes, appears over a few frames instead of freezing the page in one).
+    /// Playing: the plots of the present in turns, [`PRESENT_PANELS`] panels a frame;
+    /// computing: one of them in turn, each at most every [`GROWING_MS`]. Either, and the
+    /// stalest plot of the whole recording if it is due. A plot whose axes must be redrawn
+    /// (their text is what costs) also waits, showing what it showed, once the frame's budget
+    /// is spent and some plot's axes were redrawn in it.
     pub(super) fn draw_frame(
         &mut self,
         now_ms: f64,
@@ -113,45 +150,40 @@ impl Widget {
         // than the slice (the browser copies each changed canvas for its compositor: 30-60 ms
         // a frame for figure 2.2's 24 panels under 4x CPU throttling).
         let growing = !all && !self.runner.playing();
-        let mut present_drawn = false;
-        // While playing, the plots of the present take turns too: half of them a frame, each
-        // every other frame (30 times a second at 60 frames a second), while the scene moves
-        // every frame. Redrawing every plot every frame was half of chapter 4's frame (7
-        // panels beside two runs stepping), and its frames ran to 14-18 ms at the 95th
-        // percentile against the 8 ms the other chapters keep.
-        let turns = !all && self.runner.playing();
-        self.turn ^= 1;
+        let turns = self.present_turns(now_ms, growing);
         let view = self.runner.view();
-        self.scene.draw(
-            self.runner.runs(),
-            self.runner.shapes(),
-            view.tau,
-            &self.theme,
-            &self.units,
-        )?;
-        let mut history_drawn = false;
+        // A figure that grows moves its scene a little at a time: it is redrawn as often as
+        // a plot is (the scene is the page's largest canvas).
+        if !growing || now_ms - self.scene_drawn_ms >= GROWING_MS {
+            self.scene_drawn_ms = now_ms;
+            self.scene.draw(
+                self.runner.runs(),
+                self.runner.shapes(),
+                view.tau,
+                &self.theme,
+                &self.units,
+            )?;
+        }
+        let mut due_drawn = false;
         let mut axes = AxesBudget::new(budget);
         // From the first plot left waiting by an earlier frame, round the page: it redraws
         // its axes first, so every waiting plot gets its turn.
         let n = self.plots.len();
         let start = self.plots.iter().position(|p| p.stale() == Stale::Full);
         for i in (0..n).map(|k| (k + start.unwrap_or(0)) % n) {
-            // The plot's place among the plots of the present, which sets its turn.
-            let rank = self.plots[..i].iter().filter(|p| !p.is_history()).count();
             let plot = &mut self.plots[i];
-            let history = plot.is_history();
             let due = all || stalest == Some(i) || plot.stale() == Stale::Full;
-            if history && due && history_drawn && !axes.left() {
+            // A plot due for a whole redraw waits once the frame's budget is spent on others:
+            // a new figure's first frame drew all of figure 2.2's 24 new panels at once
+            // (widget.frame 265 ms of a 404 ms task under 4x CPU throttling, Chromium trace).
+            if due && due_drawn && !axes.left() {
                 plot.mark(Stale::Full);
                 continue;
             }
-            history_drawn |= history && due;
+            due_drawn |= due;
             let runs = self.runner.runs();
             let at = (now_ms, &self.theme);
-            let waits = (growing && (present_drawn || now_ms - plot.drawn_ms() < GROWING_MS))
-                || (turns && !history && rank % 2 != self.turn);
-            if due || !(history || waits) {
-                present_drawn |= !history;
+            if due || turns & (1 << i) != 0 {
                 plot.draw(runs, &view, &self.selection, at, &mut axes)?;
             } else {
                 plot.refresh(runs, &view, &self.selection, at, &mut axes)?;
