@@ -274,8 +274,6 @@ impl Past for DenseHistory {
         seg.eval(s)
     }
 
-    const BOUNDED: bool = true;
-
     fn certified_back(&self, t: f64, x_test: f64, s: f64) -> f64 {
         self.out_of_reach_back(t, x_test, s)
     }

@@ -21,9 +21,6 @@ pub trait Past {
     fn max_abs_v(&self) -> f64;
     /// Oldest time still kept (minus infinity while nothing has been forgotten).
     fn oldest_kept(&self) -> f64;
-    /// Whether [`Past::certified_back`] and [`Past::stretch_before`] give bounds on the stored
-    /// path, for [`bounded_nearest_root`] (the dense history); the fixed grid has none.
-    const BOUNDED: bool = false;
     /// A time `c <= s` such that t - u - |x_test - x(u)| < 0 for every u in [c, s], known from
     /// bounds on the stored path without evaluating it: how far the backward search past light
     /// speed may jump. `s` itself when nothing is known (the default).
@@ -31,7 +28,8 @@ pub trait Past {
         s
     }
     /// The stretch of the path just before time s on which the backward search may stride
-    /// by the bound it gives (the default: the whole past, bounded by the largest speed).
+    /// by the bound it gives (the default, the fixed grid's: the whole past, bounded by the
+    /// largest speed with a margin for the interpolant's overshoot, no acceleration bound).
     fn stretch_before(&self, _s: f64) -> Stretch {
         Stretch {
             start: f64::NEG_INFINITY,
@@ -286,51 +284,20 @@ fn newton_root<P: Past>(src: &P, t: f64, x_test: f64, guess: f64) -> Root {
     }
 }
 
-/// The largest root r <= t, found by stepping back from t in safe strides: g changes at most
-/// at rate L = 1 + 1.5 max|v_source| (the 1.5 covers the interpolant's overshoot), so from a
-/// point with g = -D < 0 no root lies within D / L; the first point with g > 0 brackets the root
-/// nearest the present, which bisection then pins down. Used only once light speed was passed;
-/// a root older than the kept history is clamped to the oldest node. A past with bounds on its
-/// path ([`Past::BOUNDED`]) is searched by [`bounded_nearest_root`] instead.
+/// The largest root r <= t, found by stepping back from t in safe strides: from a point with
+/// g = -D < 0 no root lies within the stride the stretch strided over allows
+/// ([`Past::stretch_before`], [`Stretch::stride`]): D / L with L = 1 + the largest speed there,
+/// or, where the stretch's acceleration is bounded (the dense history), the second-order
+/// stride, which closes on a simple root from one side quadratically. Stretches the source's
+/// path bounds put out of the light cone's reach are passed over whole
+/// ([`Past::certified_back`]). The first point with g > 0 brackets the root nearest the
+/// present, which bisection then pins down. Used only once light speed was passed; a root older
+/// than the kept history is clamped to the oldest node. On the fixed grid (no bounds) the
+/// strides are the slope bound with L = 1 + 1.5 max|v_source| (the 1.5 covers the
+/// interpolant's overshoot), at least a 64th of the grid step; the dense history's least stride
+/// is a few ulps (a 64th of its mean step strode over roots near the present on the adaptive
+/// method's uneven steps).
 pub fn nearest_root<P: Past>(src: &P, t: f64, x_test: f64) -> Root {
-    if P::BOUNDED {
-        return bounded_nearest_root(src, t, x_test);
-    }
-    let h = src.spacing();
-    let lipschitz = 1.0 + 1.5 * src.max_abs_v();
-    let oldest = src.oldest_kept();
-    let (mut hi, mut g) = (t, residual(src, t, x_test, t).0);
-    for _ in 0..10_000_000 {
-        if g == 0.0 {
-            break;
-        }
-        let stride = (g.abs() / lipschitz).max(h / 64.0);
-        let lo = (hi - stride).max(oldest);
-        let g_lo = residual(src, t, x_test, lo).0;
-        if g_lo > 0.0 {
-            return bisect(src, t, x_test, lo, hi);
-        }
-        if lo <= oldest {
-            break;
-        }
-        (hi, g) = (lo, g_lo);
-    }
-    let (_, p, sigma) = residual(src, t, x_test, hi);
-    Root {
-        r: hi,
-        source: p,
-        sigma,
-    }
-}
-
-/// [`nearest_root`] on a past with bounds on its path: stretches the bounds put out of the
-/// light cone's reach are passed over whole ([`Past::certified_back`]), and in between each
-/// stride is the one the stretch's own speed and acceleration bounds allow
-/// ([`Past::stretch_before`], [`Stretch::stride`]), which closes on a simple root from one side
-/// quadratically; the least stride is a few ulps, so only roots closer together than that can
-/// be missed (a least stride of a 64th of the mean step, as the fixed grid keeps, strode over
-/// roots near the present on the adaptive method's uneven steps).
-fn bounded_nearest_root<P: Past>(src: &P, t: f64, x_test: f64) -> Root {
     let oldest = src.oldest_kept();
     let (g, _, mut sigma) = residual(src, t, x_test, t);
     let (mut hi, mut g) = (t, g);
