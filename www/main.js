@@ -10,6 +10,7 @@ import { startTheme, themeInEffect, themeMenu } from "./theme.js";
 import { applyUnits, startUnits, unitsMenu } from "./units.js";
 import { wirePlots } from "./plots.js";
 import { wireDrag } from "./drag.js";
+import { sliceAfterFrame } from "./slices.js";
 
 const widgets = new Map();          // chapter -> { widget, root }; each keeps its state while hidden
 let active = null;                  // chapter shown now
@@ -50,6 +51,7 @@ function ensureWidget(chapter, values) {
     widgets.set(chapter, null);
     return null;
   }
+  widget.compute_apart(); // figures are computed between frames (www/slices.js)
   widget.set_theme(themeInEffect(theme.asked()));
   if (view.plots) linkIgnored.push(...[...plots_left_out(chapter, view.plots)].map(([value, reason]) => ({ name: "plots", value, reason })));
   if (view.xy) linkIgnored.push(...[...widget.set_xy(view.xy)].map(([value, reason]) => ({ name: "xy", value, reason })));
@@ -146,6 +148,7 @@ function loop(now) {
     try {
       widget.frame(now);
       render(root, widget);
+      sliceAfterFrame(widget, reportFailure);
     } catch (error) {
       reportFailure(error);
       return; // a failed frame stops the loop instead of throwing sixty times a second

@@ -9,8 +9,9 @@
 // and stylesheets of the site's index.html. The widget is the page's own code given a root
 // node (controls.js, plots.js, drag.js take one); the settings an element's attributes name
 // are checked by the widget as a link's are, and what it refused is listed in its note.
-// One requestAnimationFrame loop drives every element; long computations are done a slice per
-// frame by the widget itself (no Worker, which a script from another origin could not start).
+// One requestAnimationFrame loop drives every element; long computations are done a slice
+// after each frame, in a task of its own (www/slices.js; no Worker, which a script from
+// another origin could not start).
 import init, { Widget, page_description } from "../pkg/relativistic_springs.js";
 import { buildControls, render, wireControls } from "./controls.js";
 import { wirePlots } from "./plots.js";
@@ -18,6 +19,7 @@ import { wireDrag } from "./drag.js";
 import { restoreValues } from "./state.js";
 import { showIgnored } from "./share.js";
 import { themeInEffect } from "./theme.js";
+import { sliceAfterFrame } from "./slices.js";
 
 const site = new URL("..", import.meta.url); // the site's root: this file is in its www/
 const live = new Set(); // the elements whose widgets are running
@@ -55,6 +57,7 @@ function loop(now) {
     try {
       element.widget.frame(now);
       render(element.root, element.widget);
+      sliceAfterFrame(element.widget, (error) => element.fail(error));
     } catch (error) {
       element.fail(error); // this widget stops; the others carry on
     }
@@ -92,6 +95,7 @@ class RelativisticSprings extends HTMLElement {
     shadow.append(root);
     buildControls(root, described, page, controls);
     const widget = new Widget(described.id, root);
+    widget.compute_apart();
     widget.set_theme(themeInEffect(this.getAttribute("theme")));
     const ignored = [];
     if (asked !== null && asked !== described.id) ignored.push({ name: "chapter", value: asked, reason: `must be one of ${page.chapters.map((c) => c.id).join(", ")}` });

@@ -57,6 +57,11 @@ pub struct Widget {
     pub(super) present_turn: usize,
     /// Time spent computing the current figure (ms), against its limit.
     pub(super) computed_ms: f64,
+    /// The page computes figures in tasks of their own between frames
+    /// ([`Widget::compute_slice`]), so a frame only draws.
+    apart: bool,
+    /// Whether such a slice computed anything since the last frame.
+    sliced: bool,
     /// A CSV export under way (written in parts).
     pub(super) csv: Option<crate::csv_parts::CsvExport>,
     /// The state the page draws its controls from, its JSON and how often it has changed.
@@ -113,6 +118,8 @@ impl Widget {
             scene_drawn_ms: f64::NEG_INFINITY,
             present_turn: 0,
             computed_ms: 0.0,
+            apart: false,
+            sliced: false,
             csv: None,
             snapshot,
             json: String::new(),
@@ -126,10 +133,15 @@ impl Widget {
     }
 
     /// One animation frame at `now_ms` (requestAnimationFrame's timestamp): advances the model
-    /// to the clock if playing (and computes a slice of a figure being computed), then
-    /// redraws what changed, each within its share of the frame (web::frame_budget).
+    /// to the clock if playing (and computes a slice of a figure being computed, unless the
+    /// page computes between frames), then redraws what changed, each within its share of
+    /// the frame (web::frame_budget).
     pub fn frame(&mut self, now_ms: f64) -> Result<(), JsValue> {
-        let moved = self.work();
+        let moved = if self.apart {
+            std::mem::take(&mut self.sliced)
+        } else {
+            self.work()
+        };
         let moved =
             self.runner
                 .frame_within(now_ms, self.settings.speed, &mut budget_left(COMPUTE_MS))
@@ -317,6 +329,21 @@ impl Widget {
 
     /// Whether a figure is still being computed (a slice each frame).
     pub fn computing(&self) -> bool {
+        self.runner.computing()
+    }
+
+    /// From now on a figure is computed only by [`Widget::compute_slice`], which the page
+    /// calls in a task of its own after each frame, and a frame only draws. Computed inside
+    /// the frame, the slice made each of figure 2.2's frames one task of ~26 ms of CPU at 1x
+    /// (10 ms of slice, the rest drawing and the browser's commit of the canvases), 45-55 ms
+    /// long on the loaded 2-core machine; the reader's input waits for the whole task.
+    pub fn compute_apart(&mut self) {
+        self.apart = true;
+    }
+
+    /// A slice of the figure being computed (about [`COMPUTE_MS`]); true while more is left.
+    pub fn compute_slice(&mut self) -> bool {
+        self.sliced |= self.work();
         self.runner.computing()
     }
 

@@ -48,6 +48,7 @@ try {
     const computing = [];
     for (let k = 0; w.computing(); k += 1) {
       const t0 = performance.now();
+      w.compute_slice(); // the page computes between frames (www/slices.js), then draws
       w.frame(0);
       computing.push(performance.now() - t0);
     }
@@ -186,6 +187,7 @@ try {
         const t0 = performance.now();
         w.set_param('dt', '0.005'); // a control moved: the three runs are recomputed
         const t1 = performance.now();
+        w.compute_slice(); // as the page does after a frame (www/slices.js)
         w.frame(performance.now()); // and drawn, axes and all
         const t2 = performance.now();
         compute.push(t1 - t0);

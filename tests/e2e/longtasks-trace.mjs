@@ -95,6 +95,18 @@ try {
   };
   const busy = top.filter((t) => t.dur > 10000);
   console.log(`  tasks over 10 ms: ${busy.length}; wall ${stat(busy.map((t) => t.dur / 1000))}; cpu ${stat(busy.map((t) => (t.tdur ?? 0) / 1000))}`);
+  if (process.env.SUMMARY) {
+    // Mean time per busy task (over 10 ms) of each phase of a frame, over every such task.
+    const phases = ['FunctionCall', 'UpdateLayoutTree', 'Layout', 'PrePaint', 'Paint', 'Commit',
+      'Canvas2DResourceProvider::ProduceCanvasResource', 'UpdateLayer', 'MinorGC', 'MajorGC'];
+    const sums = new Map(phases.map((p) => [p, 0]));
+    for (const t of busy) {
+      for (const e of onMain) {
+        if (sums.has(e.name) && e.ts >= t.ts && e.ts + e.dur <= t.ts + t.dur) sums.set(e.name, sums.get(e.name) + e.dur / 1000);
+      }
+    }
+    console.log(`  mean ms per busy task: ${[...sums].map(([k, v]) => `${k.replace(/^Canvas2DResourceProvider::/, '')} ${(v / Math.max(1, busy.length)).toFixed(1)}`).join(', ')}`);
+  }
   for (const t of process.env.QUIET ? [] : long) {
     const inside = onMain.filter((e) => e !== t && e.ts >= t.ts && e.ts + e.dur <= t.ts + t.dur);
     const by = new Map();
