@@ -9,8 +9,8 @@
 // and stylesheets of the site's index.html. The widget is the page's own code given a root
 // node (controls.js, plots.js, drag.js take one); the settings an element's attributes name
 // are checked by the widget as a link's are, and what it refused is listed in its note.
-// One requestAnimationFrame loop drives every element; long computations are done a slice
-// after each frame, in a task of its own (www/slices.js; no Worker, which a script from
+// One requestAnimationFrame loop drives every element, each element's frame and each slice of
+// a long computation in a task of its own (www/slices.js; no Worker, which a script from
 // another origin could not start).
 import init, { Widget, page_description } from "../pkg/relativistic_springs.js";
 import { buildControls, render, wireControls } from "./controls.js";
@@ -19,7 +19,7 @@ import { wireDrag } from "./drag.js";
 import { restoreValues } from "./state.js";
 import { showIgnored } from "./share.js";
 import { themeInEffect } from "./theme.js";
-import { sliceAfterFrame } from "./slices.js";
+import { apart, sliceAfterFrame } from "./slices.js";
 
 const site = new URL("..", import.meta.url); // the site's root: this file is in its www/
 const live = new Set(); // the elements whose widgets are running
@@ -52,15 +52,29 @@ function start() {
   return shared;
 }
 
+/** One frame of `element`'s widget at `now`, then a slice of its figure after it. */
+function frameOf(element, now) {
+  if (!live.has(element)) return; // taken off the page since the frame was asked for
+  try {
+    element.widget.frame(now);
+    render(element.root, element.widget);
+    sliceAfterFrame(element.widget, (error) => element.fail(error));
+  } catch (error) {
+    element.fail(error); // this widget stops; the others carry on
+  }
+}
+
+/**
+ * The first element's frame in the animation frame, every other one's in a task of its own
+ * after it (www/slices.js): two widgets of figure 2.2 and the closing chapter drawn in one
+ * task made it 51-76 ms long at 1x with 38-59 ms of CPU (the long-task e2e, load 2.7).
+ */
 function loop(now) {
+  let first = true;
   for (const element of live) {
-    try {
-      element.widget.frame(now);
-      render(element.root, element.widget);
-      sliceAfterFrame(element.widget, (error) => element.fail(error));
-    } catch (error) {
-      element.fail(error); // this widget stops; the others carry on
-    }
+    if (first) frameOf(element, now);
+    else apart(() => frameOf(element, now));
+    first = false;
   }
   if (live.size) requestAnimationFrame(loop);
 }
