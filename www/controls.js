@@ -6,7 +6,7 @@
 // Everything a control shows (the play button's label, the scrub thumb, each field's value,
 // the presets, the note, the kept runs, the readouts, the events) is drawn by render() from the widget's one
 // snapshot (widget.snapshot(), JSON), so no control keeps a state of its own.
-import { el } from "./dom.js";
+import { el, setAttr, setHidden, setProp } from "./dom.js";
 import { keptAction, renderKept } from "./kept.js";
 import { renderEvents, renderReadouts } from "./readouts.js";
 
@@ -74,7 +74,7 @@ export function showError(root, name, message, invalid = Boolean(message)) {
   const slot = root.querySelector(`[data-error-for="${name}"]`);
   const input = root.querySelector(`[data-param="${name}"]`);
   if (slot && slot.textContent !== message) slot.textContent = message;
-  if (input) input.setAttribute("aria-invalid", invalid ? "true" : "false");
+  if (input) setAttr(input, "aria-invalid", invalid ? "true" : "false");
 }
 
 function clearErrors(root) {
@@ -104,9 +104,9 @@ function setTitle(node, title) {
 /** The progress bar of a figure being computed: hidden when nothing is. */
 function renderProgress(box, progress) {
   if (!box) return;
-  box.hidden = progress === null;
+  setHidden(box, progress === null);
   if (progress === null) return;
-  box.querySelector("progress").value = progress.value;
+  setProp(box.querySelector("progress"), "value", progress.value);
   setText(box.querySelector('[data-show="progress"]'), progress.text);
 }
 
@@ -121,7 +121,7 @@ function renderPresets(root, state) {
       class: p.label === p.name ? "preset-main" : "preset-main companion", text: p.label,
     })));
   }
-  state.presets.forEach((p, i) => box.children[i].setAttribute("aria-pressed", String(p.pressed)));
+  state.presets.forEach((p, i) => setAttr(box.children[i], "aria-pressed", String(p.pressed)));
 }
 
 /** Every field shows the value in use (a field holding a refused value the reader typed keeps it, with its message). */
@@ -133,16 +133,19 @@ function renderValues(root, state) {
     if (value === undefined || (input.getAttribute("aria-invalid") === "true" && !dragged)) continue;
     if (input.dataset.log) {
       const exponent = String(Math.log10(Number(value)));
-      if (document.activeElement !== input) input.value = exponent;
-      input.setAttribute("aria-valuetext", state.speedText);
+      if (document.activeElement !== input) setProp(input, "value", exponent);
+      setAttr(input, "aria-valuetext", state.speedText);
     } else if (input.value !== value && document.activeElement !== input) {
       input.value = value;
     }
     const slider = root.querySelector(`[data-slider="${name}"]`);
-    if (slider && document.activeElement !== slider) slider.value = value;
+    if (slider && document.activeElement !== slider) setProp(slider, "value", value);
   }
   for (const shown of root.querySelectorAll("[data-value-of]")) setText(shown, state.values[shown.dataset.valueOf] ?? "");
 }
+
+/** The snapshot version each widget root last drew (kept off the DOM: no write a frame). */
+const drawnVersion = new WeakMap();
 
 /**
  * Draws every control of the widget in `root` from its snapshot, if it changed since the
@@ -150,18 +153,18 @@ function renderValues(root, state) {
  */
 export function render(root, widget, force = false) {
   const version = widget.snapshot_version();
-  if (!force && root.dataset.version === String(version)) return null;
-  root.dataset.version = String(version);
+  if (!force && drawnVersion.get(root) === version) return null;
+  drawnVersion.set(root, version);
   const state = JSON.parse(widget.snapshot());
   const play = root.querySelector('[data-action="play"]');
   setText(play, state.play);
-  play.removeAttribute("aria-pressed"); // its label says what it does
+  if (play.hasAttribute("aria-pressed")) play.removeAttribute("aria-pressed"); // its label says what it does
   const scrub = root.querySelector('[data-action="scrub"]');
-  scrub.max = String(state.scrubMax);
-  scrub.value = String(state.scrub);
+  setProp(scrub, "max", String(state.scrubMax));
+  setProp(scrub, "value", String(state.scrub));
   setTitle(root.querySelector('[data-action="step"]'), state.stepTitle);
   renderProgress(root.querySelector(".computing"), state.progress);
-  scrub.setAttribute("aria-valuetext", `τ = ${state.tau.toFixed(3)}`);
+  setAttr(scrub, "aria-valuetext", `τ = ${state.tau.toFixed(3)}`);
   renderValues(root, state);
   if (state.drag) showError(root, state.drag.setting, state.drag.message, !state.drag.releasable);
   renderPresets(root, state);

@@ -2,7 +2,7 @@
 // when several are shown), one line per kept run with its grey key (dashed as its ghost is),
 // its label and its Remove button, and "Clear kept runs". Drawn from the snapshot's `kept` and
 // `runs` (see controls.js render); the store, the labels and the limit are the widget's.
-import { el } from "./dom.js";
+import { el, setHidden } from "./dom.js";
 
 /** What keeping does and how long a kept run lasts (the keep button's title). */
 const KEEP_TITLE = "Pins this run's parameters and recorded trace as a thin grey ghost in the scene and every plot, "
@@ -40,15 +40,15 @@ export function renderKept(box, state) {
     menu.replaceChildren(...labels.map((label, i) => el("option", { value: String(i), text: label })));
     menu.value = String(Math.max(0, chosen));
   }
-  menu.hidden = labels.length < 2;
-  box.querySelector('[data-kept="clear"]').hidden = kept.length === 0;
+  setHidden(menu, labels.length < 2);
+  setHidden(box.querySelector('[data-kept="clear"]'), kept.length === 0);
   const list = box.querySelector(".kept-list");
   const shape = kept.map((k) => `${k.label}|${k.css}`).join("\n");
   if (list.dataset.shape !== shape) {
     list.dataset.shape = shape;
     list.replaceChildren(...kept.map(line));
   }
-  list.hidden = kept.length === 0;
+  setHidden(list, kept.length === 0);
 }
 
 /** What a kept-runs button does (`button` has `data-kept`): keep, remove or clear. */
