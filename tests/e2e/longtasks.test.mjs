@@ -14,7 +14,9 @@
 //
 // A Chromium trace of the main thread's tasks runs beside the observer (cheap: the tasks over
 // the limit and a mark at each action), and the report gives each such task's CPU time too:
-// on a loaded machine a task's length is often twice its CPU time or more.
+// on a loaded machine a task's length is often twice its CPU time or more. LT_BY=cpu makes the
+// assertions judge tasks by that CPU time (under 4x throttling it stays close to the task's
+// length on a quiet machine: the throttled thread is not left idle).
 //
 // The test clicks from a script in the page (element.click(): the same handlers run in the
 // same task) rather than with playwright's page.click, whose own checks (hit tests, waiting
@@ -58,6 +60,8 @@ after(async () => {
 });
 
 const LIMITS = [{ rate: 1, limit: 50 }, { rate: 4, limit: 200 }];
+/** LT_BY=cpu judges each task by its main-thread CPU time (the trace's) instead of its length. */
+const BY_CPU = process.env.LT_BY === 'cpu';
 
 /**
  * Records every long task from the start, in window.longTasks, and gives the test one way
@@ -162,9 +166,13 @@ async function open(url, rate, limit, origin) {
   const traced = new Promise((ok) => cdp.once('Tracing.tracingComplete', ok));
   await cdp.send('Tracing.start', { categories: 'toplevel,blink.user_timing', transferMode: 'ReportEvents' });
   const report = [];
+  const whats = [];
+  const loads = [];
   const over = [];
   const record = (what, tasks) => {
     const load = loadavg()[0].toFixed(1);
+    whats.push(what);
+    loads.push(Number(load));
     report.push(`${what}: ${tasks.length ? tasks.join(', ') + ' ms' : 'none'} (load ${load})`);
     if (process.env.LT_VERBOSE) process.stderr.write(`${new Date().toISOString().slice(11, 19)} ${rate}x ${report.at(-1)}\n`);
     over.push(...tasks.filter((ms) => ms > limit).map((ms) => `${what}: ${ms} ms`));
@@ -178,14 +186,19 @@ async function open(url, rate, limit, origin) {
     const ends = events.filter((e) => e.name === 'lt-end');
     const main = marks[0] && events.filter((e) => e.pid === marks[0].pid && e.tid === marks[0].tid && e.ph === 'X');
     const cpu = report.map(() => []);
+    const busy = []; // the tasks whose own CPU time is over the limit
     for (const t of main ?? []) {
       const k = marks.filter((m) => m.ts <= t.ts).length - 1;
-      if (k >= 0 && k < cpu.length && !(ends[k]?.ts < t.ts)) cpu[k].push(`${Math.round(t.dur / 1000)} (CPU ${Math.round((t.tdur ?? 0) / 1000)})`);
+      if (!(k >= 0 && k < cpu.length && !(ends[k]?.ts < t.ts))) continue;
+      const [ms, used] = [t.dur, t.tdur ?? 0].map((us) => Math.round(us / 1000));
+      cpu[k].push(`${ms} (CPU ${used})`);
+      if (used > limit) busy.push(`${whats[k]}: ${ms} ms, CPU ${used} ms`);
     }
     const lines = report.map((line, k) => (cpu[k].length ? `${line}; over ${limit} ms in the trace: ${cpu[k].join(', ')} ms` : line));
-    console.log(`long tasks at ${rate}x, ${name}:\n  ${lines.join('\n  ')}`);
+    console.log(`long tasks at ${rate}x, ${name}:\n  ${lines.join('\n  ')}\n  in all: ${over.length} tasks over ${limit} ms, `
+      + `${busy.length} with over ${limit} ms of CPU (load ${Math.min(...loads)}-${Math.max(...loads)})`);
     await context.close();
-    return { over, problems: problems.filter((p) => !p.includes('willReadFrequently')) };
+    return { over, busy, problems: problems.filter((p) => !p.includes('willReadFrequently')) };
   };
   return { page, record, close };
 }
@@ -228,8 +241,8 @@ for (const { rate, limit } of LIMITS) {
     // The rest on the closing chapter's "All four models", the heaviest figure.
     await page.evaluate(() => document.querySelector('nav [data-nav="closing"]').click());
     await closing(page, record, { four: false, csv: true, png: true, reset: true });
-    const { over, problems } = await close('the served site');
-    assert.deepEqual(over, [], `long tasks over ${limit} ms at ${rate}x`);
+    const { over, busy, problems } = await close('the served site');
+    assert.deepEqual(BY_CPU ? busy : over, [], `long tasks over ${limit} ms at ${rate}x`);
     assert.deepEqual(problems, [], 'no console error or warning');
   });
 }
@@ -252,7 +265,7 @@ for (const { rate, limit } of LIMITS) {
       await closing(page, (what, tasks) => record(`inline: ${what}`, tasks), {});
       found.push(await close('inline widgets'));
     }
-    assert.deepEqual(found.flatMap((f) => f.over), [], `long tasks over ${limit} ms at ${rate}x`);
+    assert.deepEqual(found.flatMap((f) => (BY_CPU ? f.busy : f.over)), [], `long tasks over ${limit} ms at ${rate}x`);
     assert.deepEqual(found.flatMap((f) => f.problems), [], 'no console error or warning');
   });
 }
