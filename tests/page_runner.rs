@@ -26,22 +26,58 @@ fn live_run_advances_with_the_clock_only_when_playing() {
     assert!((r.view_tau() - 0.1).abs() < 1e-9);
 }
 
-#[test]
-fn a_frame_takes_at_most_the_step_budget_and_drops_the_backlog() {
+/// The Intro chapter at dt = 0.001, playing from a first frame at 0 ms: a frame's step budget
+/// is 40 tau.
+fn playing_fine_steps() -> Runner {
     let mut s = Settings::new(Chapter::Intro);
     s.set("dt", "0.001").expect("dt");
     let mut r = Runner::new(s.runs(), 0).expect("runner");
     r.set_playing(true);
     r.frame(0.0, 1000.0);
-    r.frame(250.0, 1000.0); // 250 tau owed = 250 000 steps, capped at the budget
-    let capped = STEP_BUDGET_PER_FRAME as f64 * 0.001;
-    assert!((r.head_tau() - capped).abs() < 1e-9, "{}", r.head_tau());
-    r.frame(251.0, 1000.0); // 1 tau more: the dropped backlog is not caught up
-    assert!(
-        (r.head_tau() - capped - 1.0).abs() < 1e-9,
-        "{}",
-        r.head_tau()
-    );
+    r
+}
+
+fn assert_head(r: &Runner, tau: f64) {
+    assert!((r.head_tau() - tau).abs() < 1e-6, "head {} not {tau}", r.head_tau());
+}
+
+#[test]
+fn a_frame_takes_at_most_the_step_budget_and_the_next_frames_catch_up() {
+    assert!((STEP_BUDGET_PER_FRAME as f64 * 0.001 - 40.0).abs() < 1e-12);
+    let mut r = playing_fine_steps();
+    r.frame(100.0, 1000.0); // 100 tau owed at 1000 tau/s: 40 stepped, 60 carried
+    assert_head(&r, 40.0);
+    r.frame(101.0, 1000.0); // 1 more: 40 stepped again
+    assert_head(&r, 80.0);
+    r.frame(102.0, 1000.0); // caught up with the clock: 102 tau
+    assert_head(&r, 102.0);
+    r.frame(103.0, 1000.0);
+    assert_head(&r, 103.0);
+}
+
+#[test]
+fn a_backlog_beyond_catch_up_ms_is_dropped_and_a_pause_drops_it_all() {
+    let mut r = playing_fine_steps();
+    // Frames 100 ms apart owe 100 tau each and step 40: the backlog grows by 60 a frame
+    // until CATCH_UP_MS (250 ms of playback: 250 tau) holds it.
+    for k in 1..=5 {
+        r.frame(100.0 * k as f64, 1000.0);
+    }
+    assert_head(&r, 200.0);
+    // Then 1 ms frames: the 250 carried are caught up 40 a frame; the 50 beyond are dropped.
+    for ms in 501..=508 {
+        r.frame(ms as f64, 1000.0);
+    }
+    assert_head(&r, 458.0);
+    // A backlog does not survive a pause.
+    r.frame(600.0, 1000.0); // 92 owed, 40 stepped
+    r.frame(700.0, 1000.0); // 100 more, 40 stepped: 112 carried...
+    assert_head(&r, 538.0);
+    r.set_playing(false);
+    r.set_playing(true);
+    r.frame(800.0, 1000.0); // ...and dropped: the first frame after a resync owes nothing
+    r.frame(801.0, 1000.0);
+    assert_head(&r, 539.0);
 }
 
 #[test]

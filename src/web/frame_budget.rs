@@ -10,6 +10,11 @@
 /// stays well under 50 ms even on a slow laptop (4x slower than this machine).
 pub const COMPUTE_MS: f64 = 10.0;
 
+/// What one frame may spend stepping the live runs while playing (ms): with the scene and the
+/// plots (3-4 ms), a frame stays within 8 ms. A burst of costly steps (model R past light
+/// speed) falls behind the clock for a few frames and catches up after (web::runner).
+pub const LIVE_MS: f64 = 3.0;
+
 /// What one frame may spend on redrawing plots of the whole recording beyond the first (ms).
 pub const DRAW_MS: f64 = 8.0;
 

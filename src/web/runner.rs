@@ -26,14 +26,20 @@ pub const TRACE_ROWS: usize = 1 << 15;
 /// Most physics steps one frame may take, over all runs together.
 pub const STEP_BUDGET_PER_FRAME: u64 = 40_000;
 
+/// How far behind the clock live runs may fall and still catch up (ms of playback): a frame
+/// whose step budget ran out leaves up to this much for the frames after it, beyond it the
+/// time is dropped. Model R's steps past light speed come in bursts (a third of a time unit
+/// costs 0.01-9 ms natively, its mean 0.34 ms), so a short budget a frame keeps up on average.
+pub const CATCH_UP_MS: f64 = 250.0;
+
 /// Steps a fixed-step run takes between two looks at the clock while it is computed or
 /// stepped live (a look is one clock reading: cheap beside 32 steps).
 pub const COMPUTE_CHUNK: u64 = 32;
 
 /// The same for an uneven (adaptive) run: one adaptive step past light speed can cost half a
 /// millisecond natively (its retarded times are searched for over a long lookback), so the
-/// clock is read after every other step.
-pub const UNEVEN_CHUNK: u64 = 2;
+/// clock is read after every step.
+pub const UNEVEN_CHUNK: u64 = 1;
 
 /// Steps `run` takes between two looks at the clock.
 fn chunk(run: &Run) -> u64 {
@@ -108,6 +114,8 @@ pub struct Runner {
     /// The time live runs are advanced to: the clock's owed time added up, so the part of a
     /// step not yet taken carries over to the next frame.
     target: f64,
+    /// Owed time a frame could not step, carried to the next (at most [`CATCH_UP_MS`] of it).
+    behind: f64,
     /// Where the computation of a fixed-length run was cut short (the slowest run's time), if
     /// it took longer than the page allows ([`Runner::cut`]).
     cut: Option<f64>,
@@ -139,6 +147,7 @@ impl Runner {
             playing: false,
             clock: Clock::new(),
             target: 0.0,
+            behind: 0.0,
             cut: None,
         })
     }
@@ -232,6 +241,7 @@ impl Runner {
         self.playing = playing;
         self.clock.resync();
         self.target = self.target.min(self.head_tau());
+        self.behind = 0.0;
     }
 
     /// The time at the head of the recording: the furthest any run has got (a run that
@@ -344,14 +354,16 @@ impl Runner {
             return false;
         }
         let owed = self.clock.tau_due(now_ms, speed);
-        owed > 0.0 && self.forward(owed, more)
+        let carry = speed * CATCH_UP_MS * 1e-3;
+        owed > 0.0 && self.forward(owed, carry, more)
     }
 
-    /// Advances every run to the target moved on by `owed`, at most [`STEP_BUDGET_PER_FRAME`]
-    /// steps over all runs, and no longer than `more()` allows. Time beyond the cap is
-    /// dropped, not carried: the simulation slows down instead of falling ever further behind.
-    fn advance_live_by(&mut self, owed: f64, more: &mut dyn FnMut() -> bool) {
-        let target = self.target + owed;
+    /// Advances every run to the target moved on by `owed` (and what earlier frames left),
+    /// at most [`STEP_BUDGET_PER_FRAME`] steps over all runs, and no longer than `more()`
+    /// allows. What is left is carried to the next frame up to `carry`, beyond it dropped:
+    /// the simulation slows down instead of falling ever further behind.
+    fn advance_live_by(&mut self, owed: f64, carry: f64, more: &mut dyn FnMut() -> bool) {
+        let target = self.target + self.behind + owed;
         let cap = STEP_BUDGET_PER_FRAME / self.runs.len().max(1) as u64;
         let mut taken = vec![0; self.runs.len()];
         loop {
@@ -385,12 +397,13 @@ impl Runner {
         } else {
             target
         };
+        self.behind = (target - self.target).min(carry).max(0.0);
     }
 
     /// Moves `owed` simulated time forward: through the recording, then (open runs) live.
-    fn forward(&mut self, owed: f64, more: &mut dyn FnMut() -> bool) -> bool {
+    fn forward(&mut self, owed: f64, carry: f64, more: &mut dyn FnMut() -> bool) -> bool {
         if self.live() {
-            self.advance_live_by(owed, more);
+            self.advance_live_by(owed, carry, more);
             if self.runs.iter().all(|r| r.stopped().is_some()) {
                 self.playing = false; // every run has stopped: nothing more to play
             }
@@ -403,6 +416,7 @@ impl Runner {
         } else if self.length == 0 {
             self.view = None;
             self.target = head;
+            self.behind = 0.0;
         } else if self.computing() {
             self.view = Some(head); // waits at the head for the rest of the figure
         } else {
@@ -426,6 +440,7 @@ impl Runner {
                 }
             }
             self.target = self.runs.first().map_or(0.0, Run::tau);
+            self.behind = 0.0;
             return;
         }
         let Some(clock) = self.clock_run() else {
@@ -438,6 +453,7 @@ impl Runner {
             None if self.length == 0 => {
                 self.view = None;
                 self.target = self.head_tau();
+                self.behind = 0.0;
             }
             None => {}
         }
@@ -456,7 +472,7 @@ impl Runner {
 
     /// Moves forward by what one 60 Hz frame covers at `speed`.
     pub fn one_frame(&mut self, speed: f64) {
-        self.forward(tau_per_frame(speed), &mut || true);
+        self.forward(tau_per_frame(speed), 0.0, &mut || true);
     }
 
     /// Moves the cursor to `fraction` (0 = release, 1 = head) of the recording.
@@ -469,6 +485,7 @@ impl Runner {
         // At the head of an open run, or of a figure still being computed: follow the head.
         self.view = if f >= 1.0 && (self.length == 0 || self.computing()) {
             self.target = self.head_tau();
+            self.behind = 0.0;
             None
         } else {
             Some(f * self.head_tau())
@@ -511,6 +528,7 @@ impl Runner {
         }
         self.view = None;
         self.target = tau.min(self.head_tau());
+        self.behind = 0.0;
     }
 
     /// Advances every run by `steps` at the head at once (benchmarks, tests); an open run's
@@ -523,6 +541,7 @@ impl Runner {
             self.view = None;
         }
         self.target = self.head_tau();
+        self.behind = 0.0;
     }
 
     /// Where the cursor is, as a fraction of the recording (0 at the release, also before

@@ -13,7 +13,7 @@ use crate::error::SpringsError;
 use super::chapter::{Chapter, PlotKind};
 use super::display_units::UnitSystem;
 use super::drag_held::Held;
-use super::frame_budget::{Budget, COMPUTE_MS, DRAW_MS};
+use super::frame_budget::{Budget, COMPUTE_MS, DRAW_MS, LIVE_MS};
 use super::kept_runs::KeptRuns;
 use super::layout_bar::{layout_bar, show_layout};
 use super::messages::field_message;
@@ -144,7 +144,7 @@ impl Widget {
         };
         let moved =
             self.runner
-                .frame_within(now_ms, self.settings.speed, &mut budget_left(COMPUTE_MS))
+                .frame_within(now_ms, self.settings.speed, &mut budget_left(LIVE_MS))
                 || moved;
         let mut budget: PageBudget = Budget::new(page_clock, DRAW_MS);
         // Every canvas is measured before any is resized: one page layout, not one each.
