@@ -22,6 +22,10 @@ pub struct Shape<'a> {
     pub tau: f64,
     /// Displacement of each sampled point, in the order of [`ShapeLog::fractions`].
     pub x: &'a [f64],
+    /// The largest departure from a uniform stretch ([`departure`]) of any shape the run has
+    /// taken up to this one: what the scene's magnification is chosen from, so that it stays
+    /// put while the wave runs to and fro instead of jumping with each frame's shape.
+    pub largest: f64,
 }
 
 /// The chain's shapes over one run.
@@ -35,13 +39,16 @@ pub struct ShapeLog {
     taus: Vec<f64>,
     /// The kept shapes' displacements, one row of `indices.len()` per time.
     rows: Vec<f64>,
+    /// The largest departure of any shape taken up to each kept one.
+    largest: Vec<f64>,
     /// Time between kept shapes.
     spacing: f64,
     /// Steps per chunk of advancing (about `spacing`).
     chunk: u64,
-    /// The newest shape, kept whatever the spacing.
+    /// The newest shape, kept whatever the spacing, and the largest departure up to it.
     latest_tau: f64,
     latest: Vec<f64>,
+    latest_largest: f64,
 }
 
 impl ShapeLog {
@@ -59,10 +66,12 @@ impl ShapeLog {
             segments: last,
             taus: Vec::new(),
             rows: Vec::new(),
+            largest: Vec::new(),
             spacing: FIRST_SPACING.max(dt),
             chunk: 1,
             latest_tau: f64::NEG_INFINITY,
             latest: Vec::new(),
+            latest_largest: 0.0,
             indices,
         };
         log.chunk = log.chunk_for(dt);
@@ -105,6 +114,8 @@ impl ShapeLog {
         self.latest.clear();
         self.latest.extend(self.indices.iter().map(|&j| x[j]));
         self.latest_tau = tau;
+        let now = departure(self.fractions(), &self.latest);
+        self.latest_largest = self.latest_largest.max(now);
         // A billionth of a step of slack: n chunks of dt reach n dt give or take rounding.
         let due = self
             .taus
@@ -118,6 +129,7 @@ impl ShapeLog {
         }
         self.taus.push(tau);
         self.rows.extend_from_slice(&self.latest);
+        self.largest.push(self.latest_largest);
     }
 
     /// Keeps every other shape (the release among them) and doubles the spacing.
@@ -129,6 +141,7 @@ impl ShapeLog {
             .iter()
             .flat_map(|&i| self.rows[i * width..(i + 1) * width].iter().copied())
             .collect();
+        self.largest = kept.iter().map(|&i| self.largest[i]).collect();
         self.spacing *= 2.0;
         self.chunk = self.chunk_for(dt);
     }
@@ -140,6 +153,7 @@ impl ShapeLog {
             return Some(Shape {
                 tau: self.latest_tau,
                 x: &self.latest,
+                largest: self.latest_largest,
             });
         }
         let i = self.taus.partition_point(|&t| t <= tau).saturating_sub(1);
@@ -148,6 +162,7 @@ impl ShapeLog {
         Some(Shape {
             tau: *self.taus.get(i)?,
             x,
+            largest: *self.largest.get(i)?,
         })
     }
 
@@ -183,23 +198,26 @@ impl ShapeLog {
     }
 }
 
-/// How much the scene magnifies the beads' departure from a uniform stretch, so that the
-/// coils' bunching shows: a compression wave strains the chain by about v/c (1 % after a kick
-/// of 0.01), a tenth of a pixel on a track that shows the whole spring. The largest departure
-/// of `x` (displacements at `fractions` of the way from mass 1 to mass 2, masses first and
-/// last) is drawn as about a third of the spacing of the sampled points on a chain of rest
-/// length `length`; the factor is rounded down to 1, 2 or 5 times a power of ten (so it
-/// changes in steps), at least 1 (never shrunk) and at most 10⁴.
-pub fn bunching_gain(fractions: &[f64], x: &[f64], length: f64) -> f64 {
+/// The largest departure of the sampled displacements `x` (at `fractions` of the way from
+/// mass 1 to mass 2, masses first and last) from the uniform stretch between the masses.
+pub fn departure(fractions: impl Iterator<Item = f64>, x: &[f64]) -> f64 {
     let (Some(&x1), Some(&x2)) = (x.first(), x.last()) else {
-        return 1.0;
+        return 0.0;
     };
-    let largest = fractions
-        .iter()
+    fractions
         .zip(x)
         .map(|(f, y)| (y - (x1 + f * (x2 - x1))).abs())
-        .fold(0.0_f64, f64::max);
-    let spacing = length / (x.len().max(2) - 1) as f64;
+        .fold(0.0_f64, f64::max)
+}
+
+/// How much the scene magnifies the beads' departure from a uniform stretch, so that the
+/// coils' bunching shows: a compression wave strains the chain by about v/c (1 % after a kick
+/// of 0.01), a tenth of a pixel on a track that shows the whole spring. A departure of
+/// `largest` (see [`departure`]) is drawn as about a third of the spacing of `points` sampled
+/// points on a chain of rest length `length`; the factor is rounded down to 1, 2 or 5 times a
+/// power of ten (so it changes in steps), at least 1 (never shrunk) and at most 10⁴.
+pub fn gain_for(largest: f64, points: usize, length: f64) -> f64 {
+    let spacing = length / (points.max(2) - 1) as f64;
     let wanted = spacing / 3.0 / largest;
     if !(wanted.is_finite() && wanted > 1.0) {
         return 1.0;
@@ -273,22 +291,60 @@ mod tests {
     #[test]
     fn the_bunching_gain_makes_a_small_wave_visible_in_round_steps() {
         let f: Vec<f64> = (0..33).map(|k| f64::from(k) / 32.0).collect();
+        let gain = |x: &[f64]| gain_for(departure(f.iter().copied(), x), x.len(), 1.0);
         let uniform: Vec<f64> = f.iter().map(|f| 0.01 - 0.02 * f).collect();
-        assert_eq!(bunching_gain(&f, &uniform, 1.0), 1.0);
+        assert_eq!(departure(f.iter().copied(), &uniform), 0.0);
+        assert_eq!(gain(&uniform), 1.0);
         let mut bent = uniform.clone();
         bent[16] += 1e-4;
-        let gain = bunching_gain(&f, &bent, 1.0);
-        assert_eq!(gain, 100.0);
-        let drawn = magnified(&f, &bent, gain);
+        assert!((departure(f.iter().copied(), &bent) - 1e-4).abs() < 1e-15);
+        assert_eq!(gain(&bent), 100.0);
+        let drawn = magnified(&f, &bent, gain(&bent));
         assert!(
             (drawn[16] - uniform[16] - 1e-2).abs() < 1e-12,
             "{}",
             drawn[16]
         );
         assert_eq!((drawn[0], drawn[32]), (bent[0], bent[32]));
+        bent[16] -= 6e-4; // 5e-4 the other way: 1/96 / 5e-4 = 20.8, rounded down to 20
+        assert_eq!(gain(&bent), 20.0);
         bent[16] += 0.5;
-        assert_eq!(bunching_gain(&f, &bent, 1.0), 1.0, "never shrunk");
-        assert_eq!(bunching_gain(&f, &uniform[..0], 1.0), 1.0);
+        assert_eq!(gain(&bent), 1.0, "never shrunk");
+        assert_eq!(departure(f.iter().copied(), &[]), 0.0);
+        assert_eq!(gain_for(0.0, 33, 1.0), 1.0, "nothing to magnify");
+        assert_eq!(gain_for(1e-12, 33, 1.0), 1e4, "at most 10^4");
+    }
+
+    /// The magnification is chosen from the largest departure so far, not the shape's own: it
+    /// only ever steps down while the wave runs to and fro (it jumped between 20, 50, 100 and
+    /// 500 from one frame to the next when each shape chose its own), and a past cursor shows
+    /// the largest departure up to its shape.
+    #[test]
+    fn the_largest_departure_so_far_only_grows_and_is_kept_with_each_shape() {
+        let mut run = chain_run(256, 0.01);
+        let mut log = ShapeLog::of(&run).expect("a chain");
+        let f: Vec<f64> = log.fractions().collect();
+        let (mut before, mut own_changes, mut kept_changes) = (0.0, 0, 0);
+        let (mut own_before, mut gain_before) = (0.0, 0.0);
+        for _ in 0..400 {
+            log.advance(&mut run, 5); // 0.01 a frame
+            let shape = log.at(run.tau()).expect("newest");
+            let own = departure(f.iter().copied(), shape.x);
+            assert!(shape.largest >= before && shape.largest >= own, "{} < {before} or {own}", shape.largest);
+            before = shape.largest;
+            let own_gain = gain_for(own, f.len(), 1.0);
+            let gain = gain_for(shape.largest, f.len(), 1.0);
+            assert!(gain_before == 0.0 || gain <= gain_before, "{gain} after {gain_before}");
+            own_changes += usize::from(own_before != 0.0 && own_gain != own_before);
+            kept_changes += usize::from(gain_before != 0.0 && gain != gain_before);
+            (own_before, gain_before) = (own_gain, gain);
+        }
+        assert!(own_changes > 2 * kept_changes, "{own_changes} vs {kept_changes}");
+        // At a past cursor: the largest up to the shape kept there, which is at most now's.
+        let past = log.at(1.0).expect("kept");
+        assert!(past.largest > 0.0 && past.largest <= before, "{} vs {before}", past.largest);
+        let release = log.at(0.0).expect("release");
+        assert_eq!(release.largest, 0.0, "a uniform stretch at release: the kick comes at tau = 0");
     }
 
     #[test]

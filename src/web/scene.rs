@@ -15,7 +15,7 @@ use crate::charts::Theme;
 use crate::experiment::Run;
 use crate::trace::{Column, Trace};
 
-use super::chain_shape::{bunching_gain, magnified, ShapeLog};
+use super::chain_shape::{gain_for, magnified, ShapeLog};
 use super::display_units::{significant, Dimension, UnitSystem};
 use super::drag::{spots, Handle, MainLane, Preview};
 use super::energy_scale::{BarAxis, TotalTracker};
@@ -311,7 +311,7 @@ impl LanePainter<'_> {
     }
 
     /// For a chain, the points its coil is drawn through at the cursor, and how much their
-    /// bunching is magnified (`chain_shape::bunching_gain`): each sampled bead at its place
+    /// bunching is magnified (`chain_shape::gain_for` the largest departure so far): each sampled bead at its place
     /// (its share of the way from +L/2 to −L/2, plus its displacement, the departure from a
     /// uniform stretch magnified) and its share of the way from mass 1's rail to mass 2's;
     /// the ends at the masses as drawn.
@@ -321,7 +321,7 @@ impl LanePainter<'_> {
         let (lane, length) = (self.lane, self.run.params().length);
         let rails = (lane.rails[0], lane.rails[1]);
         let fractions: Vec<f64> = log.fractions().collect();
-        let gain = bunching_gain(&fractions, shape.x, length);
+        let gain = gain_for(shape.largest, shape.x.len(), length);
         let drawn = magnified(&fractions, shape.x, gain);
         let mut points: Vec<(f64, f64)> = fractions
             .iter()
