@@ -148,10 +148,25 @@ function renderValues(root, state) {
 const drawnVersion = new WeakMap();
 
 /**
+ * The scrub thumb and its spoken value at the widget's cursor: every frame, since between
+ * readouts the widget writes its snapshot again only when more than the cursor changed.
+ */
+function followCursor(root, widget) {
+  const scrub = root.querySelector('[data-action="scrub"]');
+  if (!scrub) return;
+  const value = String(Math.round(widget.scrub_position() * Number(scrub.max)));
+  if (scrub.value !== value) scrub.value = value;
+  const spoken = `τ = ${widget.tau().toFixed(3)}`;
+  if (scrub.getAttribute("aria-valuetext") !== spoken) scrub.setAttribute("aria-valuetext", spoken);
+}
+
+/**
  * Draws every control of the widget in `root` from its snapshot, if it changed since the
- * last drawing (or always, with `force`). Returns the snapshot drawn, or null.
+ * last drawing (or always, with `force`); the scrub thumb follows the cursor either way.
+ * Returns the snapshot drawn, or null.
  */
 export function render(root, widget, force = false) {
+  followCursor(root, widget);
   const version = widget.snapshot_version();
   if (!force && drawnVersion.get(root) === version) return null;
   drawnVersion.set(root, version);

@@ -9,6 +9,7 @@ use wasm_bindgen::prelude::*;
 use super::frame_budget::COMPUTE_MS;
 use super::page_clock::{budget_left, page_clock, PageBudget};
 use super::plots::{AxesBudget, Stale};
+use super::snapshot::Snapshot;
 use super::widget::Widget;
 
 /// Readouts and events refresh at most this often while playing (ms); the cursor, every frame.
@@ -193,8 +194,17 @@ impl Widget {
             self.last_readout_ms = now_ms;
             self.refresh();
         } else {
+            // Between readouts only the cursor moves, and the page moves the scrub thumb
+            // itself every frame (`scrub_position`): the snapshot is written again only when
+            // playback stops or starts, a run ends or a computation starts or ends. Writing
+            // and reading the whole snapshot every frame (its JSON, then the page's render of
+            // every control from it) was 14 % of chapter 4's frames (CPU profile).
+            let state = |s: &Snapshot| (s.playing, s.ended, s.computing.is_some(), s.cut);
+            let before = state(&self.snapshot);
             self.snapshot.follow(&self.runner);
-            self.publish();
+            if state(&self.snapshot) != before {
+                self.publish();
+            }
         }
         self.dirty = false;
         Ok(())
