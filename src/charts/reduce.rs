@@ -36,11 +36,45 @@ pub fn reduce_xy(x: &[f64], y: &[f64], x_range: (f64, f64), pixel_width: u32) ->
     let Some(columns) = Columns::new(x_range, pixel_width) else {
         return x.iter().copied().zip(y.iter().copied()).collect();
     };
-    let mut state = State::new(columns);
-    for (i, p) in x.iter().copied().zip(y.iter().copied()).enumerate() {
-        state.push(i, p);
+    // The rows of one column at a time, by index: the same points `State` keeps (the first,
+    // the lowest, the highest and the last of each run of rows in one column; a break at each
+    // non-finite point), without carrying every point through it. Chapter 4's energy plot
+    // reduces 75 000 values each time it is drawn: 3-5 ms in wasm through `State`.
+    let n = x.len().min(y.len());
+    let finite = |i: usize| x[i].is_finite() && y[i].is_finite();
+    let mut out = Vec::new();
+    let mut i = 0;
+    while i < n {
+        if !finite(i) {
+            if out.last().is_some_and(|q: &(f64, f64)| !q.0.is_nan()) {
+                out.push((f64::NAN, f64::NAN));
+            }
+            i += 1;
+            continue;
+        }
+        let column = columns.of(x[i]);
+        let (mut lo, mut hi, mut j) = (i, i, i + 1);
+        while j < n && finite(j) && columns.of(x[j]) == column {
+            if y[j] < y[lo] {
+                lo = j;
+            }
+            if y[j] > y[hi] {
+                hi = j;
+            }
+            j += 1;
+        }
+        let mut kept = [i, lo, hi, j - 1];
+        insertion_sort_by(&mut kept, |a, b| a < b);
+        let mut prev = None;
+        for k in kept {
+            if prev != Some(k) {
+                out.push((x[k], y[k]));
+                prev = Some(k);
+            }
+        }
+        i = j;
     }
-    state.finish()
+    trim_break(out)
 }
 
 /// `reduce_xy` for a series that grows between calls (a live trace): it keeps the reduced
@@ -339,6 +373,42 @@ mod tests {
             reduce_xy(&hx, &hy, (0.0, 60.0), w)
         );
         assert_eq!(r.update(&hx, &hy, (0.0, 0.0), w).len(), hx.len());
+    }
+
+    /// The one-shot reduction reads the rows a column at a time; `State` (the incremental
+    /// reducer's) takes them one by one: the same points, on sorted and unsorted series with
+    /// breaks, ties and points outside the range.
+    #[test]
+    fn the_one_shot_reduction_keeps_what_the_point_by_point_one_keeps() {
+        let mut seed = 17;
+        let mut cases: Vec<(Vec<f64>, Vec<f64>)> = Vec::new();
+        let x: Vec<f64> = (0..30_000).map(|i| i as f64 * 0.004 - 10.0).collect();
+        cases.push((x.clone(), x.iter().map(|t| (3.0 * t).sin()).collect()));
+        let mut y: Vec<f64> = x.iter().map(|_| (lcg(&mut seed) * 8.0).floor()).collect(); // ties
+        y[7] = f64::NAN;
+        y[8] = f64::NAN;
+        y[20_000] = f64::NEG_INFINITY;
+        cases.push((x.clone(), y));
+        let wild: Vec<f64> = (0..5000).map(|_| lcg(&mut seed) * 300.0 - 100.0).collect();
+        cases.push((wild.clone(), wild.iter().map(|_| lcg(&mut seed)).collect()));
+        for (x, y) in &cases {
+            for (range, w) in [((0.0, 100.0), 640), ((-10.0, 110.0), 7), ((5.0, 6.0), 2048)] {
+                let mut state = State::new(Columns::new(range, w).expect("columns"));
+                for (i, p) in x.iter().copied().zip(y.iter().copied()).enumerate() {
+                    state.push(i, p);
+                }
+                let by_point = state.finish();
+                let one_shot = reduce_xy(x, y, range, w);
+                assert_eq!(one_shot.len(), by_point.len(), "{range:?} {w}");
+                assert!(
+                    one_shot
+                        .iter()
+                        .zip(&by_point)
+                        .all(|(a, b)| a.0.to_bits() == b.0.to_bits() && a.1.to_bits() == b.1.to_bits()),
+                    "{range:?} {w}"
+                );
+            }
+        }
     }
 
     #[test]
