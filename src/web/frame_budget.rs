@@ -15,8 +15,11 @@ pub const COMPUTE_MS: f64 = 10.0;
 /// speed) falls behind the clock for a few frames and catches up after (web::runner).
 pub const LIVE_MS: f64 = 3.0;
 
-/// What one frame may spend on redrawing plots of the whole recording beyond the first (ms).
-pub const DRAW_MS: f64 = 8.0;
+/// How long a frame may run (ms from its start, stepping and computing included) before the
+/// drawing that can wait does: a plot whose axes must be redrawn after another's, the panels
+/// after the first of a plot of the whole recording, the plots a new figure shows beyond the
+/// first. Their turn comes in the next frames.
+pub const FRAME_MS: f64 = 8.0;
 
 /// A deadline on a clock.
 pub struct Budget<C: FnMut() -> f64> {

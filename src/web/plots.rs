@@ -95,6 +95,9 @@ pub struct PlotView {
     pub kept: KeptRuns,
     drawn_ms: f64,
     stale: Stale,
+    /// The panel the next draw starts at: a plot of the whole recording whose frame ran out of
+    /// time after some of its panels goes on from the next one (0 otherwise).
+    resume: usize,
 }
 
 fn element(document: &Document, tag: &str, class: &str) -> Result<Element, JsValue> {
@@ -165,6 +168,7 @@ impl PlotView {
             legend_shown: Vec::new(),
             drawn_ms: f64::NEG_INFINITY,
             stale: Stale::Full,
+            resume: 0,
             units: UnitSystem::Natural,
             kept: KeptRuns::new(),
         })
@@ -216,6 +220,9 @@ impl PlotView {
     /// Asks for a redraw of at least `what` at the next frame.
     pub fn mark(&mut self, what: Stale) {
         self.stale = self.stale.max(what);
+        if what == Stale::Full {
+            self.resume = 0; // all of it
+        }
     }
 
     /// When it was last drawn (ms), or -inf if its canvases hold nothing valid.
@@ -360,7 +367,10 @@ impl PlotView {
     /// Redraws the plot for the runs as `view` shows them, at frame time `now_ms`, in `theme`.
     /// When a panel's axes must be redrawn (the text is what costs), `axes` is asked first:
     /// if the frame has no time left for them, that panel keeps what it showed and the plot
-    /// is marked for a full redraw at the next frame. Returns whether it drew every panel.
+    /// is marked for a full redraw at the next frame. A plot of the whole recording draws
+    /// its panels while the frame has time (one at least) and the next draw goes on from the
+    /// first it left: chapter 4's energy plot took 6-8 ms for its two panels, beyond a frame's
+    /// budget with the rest of the frame. Returns whether it drew every panel it was due to.
     pub fn draw(
         &mut self,
         runs: &[Run],
@@ -370,6 +380,13 @@ impl PlotView {
         axes: &mut AxesBudget,
     ) -> Result<bool, JsValue> {
         let groups = selection.panels(self.kind, runs);
+        let same: bool = groups
+            .iter()
+            .map(|g| g.iter().map(|p| p.id))
+            .zip(&self.ids)
+            .all(|(g, ids)| g.eq(ids.iter().copied()))
+            && groups.len() == self.ids.len();
+        let from = if same { std::mem::take(&mut self.resume) } else { 0 };
         if self.lay_out(
             groups
                 .iter()
@@ -381,19 +398,26 @@ impl PlotView {
         let asks = self.asks();
         self.drawn_ms = now_ms;
         self.stale = Stale::No;
-        let mut drew = true;
-        for (i, picks) in groups.iter().enumerate() {
+        let (mut skipped, mut cut) = (None, None);
+        for (i, picks) in groups.iter().enumerate().skip(from.min(groups.len().saturating_sub(1))) {
+            if i > from && self.is_history() && !axes.left() {
+                cut = Some(i); // this panel and the next keep their picture until a later frame
+                break;
+            }
             let mut pf = ghosted_figure(self.kind, picks, Some(&self.kept), view, &asks[i]);
             if self.panels[i].axes_due(&mut pf) && !axes.may_redraw() {
-                drew = false; // this panel keeps its picture until the next frame
+                skipped = skipped.or(Some(i)); // this panel keeps its picture until the next frame
                 continue;
             }
             let scaled = theme.clone().with_scale(self.panels[i].dpr());
             let overlay = self.overlay(i);
             self.panels[i].draw(pf, &scaled, &overlay)?;
         }
+        let drew = skipped.is_none() && cut.is_none();
         if !drew {
             self.mark(Stale::Full);
+            // A panel left for its axes is redrawn with every one after it; else from the cut.
+            self.resume = if skipped.is_some() { 0 } else { cut.unwrap_or(0) };
         }
         let figs: Vec<&Figure> = self.panels.iter().filter_map(|p| p.last.as_ref()).collect();
         let clipped = self.panels.first().and_then(|p| p.clipped);

@@ -13,7 +13,7 @@ use crate::error::SpringsError;
 use super::chapter::{Chapter, PlotKind};
 use super::display_units::UnitSystem;
 use super::drag_held::Held;
-use super::frame_budget::{Budget, COMPUTE_MS, DRAW_MS, LIVE_MS};
+use super::frame_budget::{Budget, COMPUTE_MS, FRAME_MS, LIVE_MS};
 use super::kept_runs::KeptRuns;
 use super::layout_bar::{layout_bar, show_layout};
 use super::messages::field_message;
@@ -137,6 +137,7 @@ impl Widget {
     /// page computes between frames), then redraws what changed, each within its share of
     /// the frame (web::frame_budget).
     pub fn frame(&mut self, now_ms: f64) -> Result<(), JsValue> {
+        let start = page_clock();
         let moved = if self.apart {
             std::mem::take(&mut self.sliced)
         } else {
@@ -146,7 +147,7 @@ impl Widget {
             self.runner
                 .frame_within(now_ms, self.settings.speed, &mut budget_left(LIVE_MS))
                 || moved;
-        let mut budget: PageBudget = Budget::new(page_clock, DRAW_MS);
+        let mut budget: PageBudget = Budget::new(page_clock, FRAME_MS - (page_clock() - start));
         // Every canvas is measured before any is resized: one page layout, not one each.
         self.scene.measure();
         self.plots.iter_mut().for_each(PlotView::measure);
