@@ -4,8 +4,8 @@
 
 use plotters::prelude::*;
 use relativistic_springs::charts::{
-    draw, draw_axes, draw_series, to_svg, to_svg_with, ChartError, Figure, Marker, Series,
-    SeriesStyle, Theme,
+    draw, draw_axes, draw_series, draw_series_dashing, to_svg, to_svg_with, ChartError, Figure,
+    Marker, Series, SeriesStyle, Theme,
 };
 
 /// Parses the SVG (panicking with the parser's message if it is not well-formed XML).
@@ -271,4 +271,53 @@ fn dashed_series_and_markers_are_drawn() {
         .filter(|n| n.has_tag_name("rect") && n.attribute("fill") == Some(hex))
         .count();
     assert_eq!(squares, 2);
+}
+
+/// A backend with dashes of its own (a canvas) is asked to set them around each dashed series
+/// and then strokes each piece of the curve once; without, plotters draws every dash as a line
+/// of its own. The solid series is drawn the same either way.
+#[test]
+fn a_backend_with_its_own_dashes_strokes_a_dashed_curve_in_one_path() {
+    let fig = Figure::new("t", "x", "y")
+        .with_series(Series::new("solid", sine(400, 0.0), SeriesStyle::solid(0)))
+        .with_series(Series::new(
+            "dashed",
+            sine(400, 1.0),
+            SeriesStyle::dashed(1),
+        ))
+        .with_legend(false);
+    let theme = Theme::light().with_svg_fonts();
+    let (mut axes_svg, mut plotters_dashes, mut own_dashes) =
+        (String::new(), String::new(), String::new());
+    let mut asked: Vec<Vec<f64>> = Vec::new();
+    {
+        let axes = SVGBackend::with_string(&mut axes_svg, (600, 300)).into_drawing_area();
+        let frame = draw_axes(&fig, &axes, &theme).unwrap();
+        let plain = SVGBackend::with_string(&mut plotters_dashes, (600, 300)).into_drawing_area();
+        draw_series(&fig, &plain, &frame, &theme).unwrap();
+        let own = SVGBackend::with_string(&mut own_dashes, (600, 300)).into_drawing_area();
+        let mut set = |pattern: &[f64]| asked.push(pattern.to_vec());
+        draw_series_dashing(&fig, &own, &frame, &theme, Some(&mut set)).unwrap();
+    }
+    let (dash, gap) = (f64::from(theme.px_i(7.0, 1)), f64::from(theme.px_i(5.0, 1)));
+    assert_eq!(
+        asked,
+        vec![vec![dash, gap], vec![]],
+        "set before the dashed series, cleared after"
+    );
+    let (plain, own) = (parse(&plotters_dashes), parse(&own_dashes));
+    let dashed = theme.colour(1);
+    let lines = |doc: &roxmltree::Document| {
+        polylines(doc, dashed).len() + doc.descendants().filter(|n| n.has_tag_name("line")).count()
+    };
+    assert_eq!(
+        polylines(&own, dashed).len(),
+        1,
+        "one path for the whole dashed curve"
+    );
+    assert!(lines(&plain) > 20, "plotters' dashes: {}", lines(&plain));
+    assert_eq!(
+        polylines(&own, theme.colour(0)),
+        polylines(&plain, theme.colour(0))
+    );
 }

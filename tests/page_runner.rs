@@ -38,7 +38,11 @@ fn playing_fine_steps() -> Runner {
 }
 
 fn assert_head(r: &Runner, tau: f64) {
-    assert!((r.head_tau() - tau).abs() < 1e-6, "head {} not {tau}", r.head_tau());
+    assert!(
+        (r.head_tau() - tau).abs() < 1e-6,
+        "head {} not {tau}",
+        r.head_tau()
+    );
 }
 
 #[test]

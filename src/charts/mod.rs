@@ -100,7 +100,9 @@ pub use range::{
     data_bounds, nice_bounds, nice_step, paged_window, AxisRange, GrowingRange, LiveRanges,
 };
 pub use reduce::{reduce_to_columns, reduce_xy, ColumnReducer};
-pub use render::{draw, draw_axes, draw_series, to_svg, to_svg_with, Frame};
+pub use render::{
+    draw, draw_axes, draw_series, draw_series_dashing, to_svg, to_svg_with, Frame, NativeDash,
+};
 pub use spacetime::{light_signals, spacetime, LightSignal};
 pub use theme::{contrast_ratio, css, Theme, GHOST_COLOUR, OKABE_ITO, THEMES};
 pub use ticks::{

@@ -404,7 +404,8 @@ mod tests {
                     one_shot
                         .iter()
                         .zip(&by_point)
-                        .all(|(a, b)| a.0.to_bits() == b.0.to_bits() && a.1.to_bits() == b.1.to_bits()),
+                        .all(|(a, b)| a.0.to_bits() == b.0.to_bits()
+                            && a.1.to_bits() == b.1.to_bits()),
                     "{range:?} {w}"
                 );
             }

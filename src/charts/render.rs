@@ -192,6 +192,22 @@ pub fn draw_series<DB: DrawingBackend>(
     frame: &Frame,
     theme: &Theme,
 ) -> Result<(), ChartError> {
+    draw_series_dashing(fig, area, frame, theme, None)
+}
+
+/// Sets the backend's own dash pattern for the lines drawn next (px of dash and gap; empty
+/// for solid lines), where the backend has one: a canvas strokes a dashed path in one call,
+/// where plotters draws each dash as a line of its own (hundreds of calls for a dense curve).
+pub type NativeDash<'a> = &'a mut dyn FnMut(&[f64]);
+
+/// [`draw_series`], dashed lines drawn with the backend's own dashes when `dash` is given.
+pub fn draw_series_dashing<DB: DrawingBackend>(
+    fig: &Figure,
+    area: &DrawingArea<DB, Shift>,
+    frame: &Frame,
+    theme: &Theme,
+    mut dash: Option<NativeDash>,
+) -> Result<(), ChartError> {
     let found = area.dim_in_pixel();
     if found != frame.area {
         return Err(ChartError::FrameMismatch {
@@ -203,7 +219,7 @@ pub fn draw_series<DB: DrawingBackend>(
     let mut chart = frame.state.clone().restore(&chart_area);
     let rect = (frame.x_range, frame.y_range);
     for series in &fig.series {
-        draw_one(series, &mut chart, theme, rect)?;
+        draw_one(series, &mut chart, theme, rect, &mut dash)?;
     }
     Ok(())
 }
@@ -214,12 +230,17 @@ fn draw_one<DB: DrawingBackend>(
     chart: &mut ChartContext<'_, DB, Coord>,
     theme: &Theme,
     rect: ((f64, f64), (f64, f64)),
+    native: &mut Option<NativeDash>,
 ) -> Result<(), ChartError> {
     let style = line_style(theme, &series.style);
     if series.style.line {
         let (dash, space) = (theme.px_i(7.0, 1), theme.px_i(5.0, 1));
+        let dashed = series.style.dashed;
+        if let (true, Some(set)) = (dashed, native.as_mut()) {
+            set(&[f64::from(dash), f64::from(space)]);
+        }
         for piece in clipped_pieces(&series.points, rect) {
-            if series.style.dashed {
+            if dashed && native.is_none() {
                 chart
                     .draw_series(DashedLineSeries::new(piece, dash, space, style))
                     .map_err(backend)?;
@@ -228,6 +249,9 @@ fn draw_one<DB: DrawingBackend>(
                     .draw_series(std::iter::once(PathElement::new(piece, style)))
                     .map_err(backend)?;
             }
+        }
+        if let (true, Some(set)) = (dashed, native.as_mut()) {
+            set(&[]);
         }
     }
     if let Some(marker) = series.style.marker {

@@ -330,21 +330,38 @@ mod tests {
             log.advance(&mut run, 5); // 0.01 a frame
             let shape = log.at(run.tau()).expect("newest");
             let own = departure(f.iter().copied(), shape.x);
-            assert!(shape.largest >= before && shape.largest >= own, "{} < {before} or {own}", shape.largest);
+            assert!(
+                shape.largest >= before && shape.largest >= own,
+                "{} < {before} or {own}",
+                shape.largest
+            );
             before = shape.largest;
             let own_gain = gain_for(own, f.len(), 1.0);
             let gain = gain_for(shape.largest, f.len(), 1.0);
-            assert!(gain_before == 0.0 || gain <= gain_before, "{gain} after {gain_before}");
+            assert!(
+                gain_before == 0.0 || gain <= gain_before,
+                "{gain} after {gain_before}"
+            );
             own_changes += usize::from(own_before != 0.0 && own_gain != own_before);
             kept_changes += usize::from(gain_before != 0.0 && gain != gain_before);
             (own_before, gain_before) = (own_gain, gain);
         }
-        assert!(own_changes > 2 * kept_changes, "{own_changes} vs {kept_changes}");
+        assert!(
+            own_changes > 2 * kept_changes,
+            "{own_changes} vs {kept_changes}"
+        );
         // At a past cursor: the largest up to the shape kept there, which is at most now's.
         let past = log.at(1.0).expect("kept");
-        assert!(past.largest > 0.0 && past.largest <= before, "{} vs {before}", past.largest);
+        assert!(
+            past.largest > 0.0 && past.largest <= before,
+            "{} vs {before}",
+            past.largest
+        );
         let release = log.at(0.0).expect("release");
-        assert_eq!(release.largest, 0.0, "a uniform stretch at release: the kick comes at tau = 0");
+        assert_eq!(
+            release.largest, 0.0,
+            "a uniform stretch at release: the kick comes at tau = 0"
+        );
     }
 
     #[test]

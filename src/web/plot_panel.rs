@@ -9,7 +9,7 @@ use wasm_bindgen::{JsCast, JsValue};
 use web_sys::{Document, Element, HtmlCanvasElement, HtmlElement};
 
 use crate::charts::{
-    crosshair_values, css, data_bounds, draw_axes, draw_series, labels_json, mark_clipped,
+    crosshair_values, css, data_bounds, draw_axes, draw_series_dashing, labels_json, mark_clipped,
     AxisRange, ChartError, Figure, Frame, GrowingRange, LiveRanges, PlotMapping, Theme,
     CLIPPED_NOTE,
 };
@@ -267,7 +267,16 @@ impl PanelView {
         ctx.clear_rect(0.0, 0.0, f64::from(w), f64::from(h));
         let backend = CanvasBackend::with_canvas_object(self.series.canvas.clone())
             .ok_or_else(|| JsValue::from_str("the plot canvas has no 2d context"))?;
-        draw_series(fig, &backend.into_drawing_area(), frame, theme).map_err(js)?;
+        // The canvas dashes a path itself: one stroke per dashed curve, not one per dash.
+        let mut dash = |pattern: &[f64]| {
+            let pattern = match *pattern {
+                [dash, gap] => js_sys::Array::of2(&dash.into(), &gap.into()),
+                _ => js_sys::Array::new(), // solid
+            };
+            let _ = ctx.set_line_dash(&pattern);
+        };
+        let area = backend.into_drawing_area();
+        draw_series_dashing(fig, &area, frame, theme, Some(&mut dash)).map_err(js)?;
         self.draw_crosshair(theme, overlay.hover)?;
         self.draw_box(theme, overlay.drag)
     }

@@ -386,7 +386,11 @@ impl PlotView {
             .zip(&self.ids)
             .all(|(g, ids)| g.eq(ids.iter().copied()))
             && groups.len() == self.ids.len();
-        let from = if same { std::mem::take(&mut self.resume) } else { 0 };
+        let from = if same {
+            std::mem::take(&mut self.resume)
+        } else {
+            0
+        };
         if self.lay_out(
             groups
                 .iter()
@@ -399,7 +403,11 @@ impl PlotView {
         self.drawn_ms = now_ms;
         self.stale = Stale::No;
         let (mut skipped, mut cut) = (None, None);
-        for (i, picks) in groups.iter().enumerate().skip(from.min(groups.len().saturating_sub(1))) {
+        for (i, picks) in groups
+            .iter()
+            .enumerate()
+            .skip(from.min(groups.len().saturating_sub(1)))
+        {
             if i > from && self.is_history() && !axes.left() {
                 cut = Some(i); // this panel and the next keep their picture until a later frame
                 break;
@@ -417,7 +425,11 @@ impl PlotView {
         if !drew {
             self.mark(Stale::Full);
             // A panel left for its axes is redrawn with every one after it; else from the cut.
-            self.resume = if skipped.is_some() { 0 } else { cut.unwrap_or(0) };
+            self.resume = if skipped.is_some() {
+                0
+            } else {
+                cut.unwrap_or(0)
+            };
         }
         let figs: Vec<&Figure> = self.panels.iter().filter_map(|p| p.last.as_ref()).collect();
         let clipped = self.panels.first().and_then(|p| p.clipped);

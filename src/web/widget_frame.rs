@@ -175,9 +175,8 @@ impl Widget {
             let plot = &mut self.plots[i];
             // The stalest plot of the whole recording waits for a frame with time left for it
             // (stepping comes in bursts), up to twice its refresh time.
-            let waits = stalest == Some(i)
-                && now_ms - plot.drawn_ms() < 2.0 * HISTORY_MS
-                && !axes.left();
+            let waits =
+                stalest == Some(i) && now_ms - plot.drawn_ms() < 2.0 * HISTORY_MS && !axes.left();
             let due = all || (stalest == Some(i) && !waits) || plot.stale() == Stale::Full;
             // A plot due for a whole redraw waits once the frame's budget is spent on others:
             // a new figure's first frame drew all of figure 2.2's 24 new panels at once
