@@ -154,10 +154,8 @@ const drawnVersion = new WeakMap();
 function followCursor(root, widget) {
   const scrub = root.querySelector('[data-action="scrub"]');
   if (!scrub) return;
-  const value = String(Math.round(widget.scrub_position() * Number(scrub.max)));
-  if (scrub.value !== value) scrub.value = value;
-  const spoken = `τ = ${widget.tau().toFixed(3)}`;
-  if (scrub.getAttribute("aria-valuetext") !== spoken) scrub.setAttribute("aria-valuetext", spoken);
+  setProp(scrub, "value", String(Math.round(widget.scrub_position() * Number(scrub.max))));
+  setAttr(scrub, "aria-valuetext", `τ = ${widget.tau().toFixed(3)}`);
 }
 
 /**
