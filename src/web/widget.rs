@@ -62,6 +62,8 @@ pub struct Widget {
     apart: bool,
     /// Whether such a slice computed anything since the last frame.
     sliced: bool,
+    /// A new figure not drawn by any frame yet.
+    pub(super) fresh: bool,
     /// A CSV export under way (written in parts).
     pub(super) csv: Option<crate::csv_parts::CsvExport>,
     /// The state the page draws its controls from, its JSON and how often it has changed.
@@ -120,6 +122,7 @@ impl Widget {
             computed_ms: 0.0,
             apart: false,
             sliced: false,
+            fresh: false,
             csv: None,
             snapshot,
             json: String::new(),
@@ -468,6 +471,7 @@ impl Widget {
             let _ = show_layout(&self.layout_bar, &self.selection);
         }
         self.runner = runner;
+        self.fresh = true;
         self.computed_ms = 0.0;
         self.settings = settings;
         for plot in &mut self.plots {

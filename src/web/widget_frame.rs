@@ -165,8 +165,10 @@ impl Widget {
                 &self.units,
             )?;
         }
-        let mut due_drawn = false;
         let mut axes = AxesBudget::new(budget);
+        // A new figure's first frame lays out its new panels: once that has spent the budget,
+        // even the first plot waits for the next frame.
+        let mut due_drawn = std::mem::take(&mut self.fresh) && !axes.left();
         // From the first plot left waiting by an earlier frame, round the page: it redraws
         // its axes first, so every waiting plot gets its turn.
         let n = self.plots.len();
