@@ -380,34 +380,24 @@ impl PlotView {
         axes: &mut AxesBudget,
     ) -> Result<bool, JsValue> {
         let groups = selection.panels(self.kind, runs);
-        let same: bool = groups
+        let ids: Vec<Vec<usize>> = groups
             .iter()
-            .map(|g| g.iter().map(|p| p.id))
-            .zip(&self.ids)
-            .all(|(g, ids)| g.eq(ids.iter().copied()))
-            && groups.len() == self.ids.len();
-        let from = if same {
+            .map(|g| g.iter().map(|p| p.id).collect())
+            .collect();
+        // Where an earlier frame left off, unless the panels changed since.
+        let from = if ids == self.ids {
             std::mem::take(&mut self.resume)
         } else {
             0
         };
-        if self.lay_out(
-            groups
-                .iter()
-                .map(|g| g.iter().map(|p| p.id).collect())
-                .collect(),
-        )? {
+        if self.lay_out(ids)? {
             self.fit(); // new canvases, sized before they are drawn on
         }
         let asks = self.asks();
         self.drawn_ms = now_ms;
         self.stale = Stale::No;
         let (mut skipped, mut cut) = (None, None);
-        for (i, picks) in groups
-            .iter()
-            .enumerate()
-            .skip(from.min(groups.len().saturating_sub(1)))
-        {
+        for (i, picks) in groups.iter().enumerate().skip(from) {
             if i > from && self.is_history() && !axes.left() {
                 cut = Some(i); // this panel and the next keep their picture until a later frame
                 break;

@@ -240,7 +240,12 @@ impl Runner {
     pub fn set_playing(&mut self, playing: bool) {
         self.playing = playing;
         self.clock.resync();
-        self.target = self.target.min(self.head_tau());
+        self.settle(self.target.min(self.head_tau()));
+    }
+
+    /// Live runs are to be at `tau` now, with nothing owed from earlier frames.
+    fn settle(&mut self, tau: f64) {
+        self.target = tau;
         self.behind = 0.0;
     }
 
@@ -415,8 +420,7 @@ impl Runner {
             self.view = Some(next);
         } else if self.length == 0 {
             self.view = None;
-            self.target = head;
-            self.behind = 0.0;
+            self.settle(head);
         } else if self.computing() {
             self.view = Some(head); // waits at the head for the rest of the figure
         } else {
@@ -439,8 +443,7 @@ impl Runner {
                     chain_shape::advance_until(run, shape.as_mut(), tau, STEP_BUDGET_PER_FRAME);
                 }
             }
-            self.target = self.runs.first().map_or(0.0, Run::tau);
-            self.behind = 0.0;
+            self.settle(self.runs.first().map_or(0.0, Run::tau));
             return;
         }
         let Some(clock) = self.clock_run() else {
@@ -452,8 +455,7 @@ impl Runner {
             Some(&t) => self.view = Some(t),
             None if self.length == 0 => {
                 self.view = None;
-                self.target = self.head_tau();
-                self.behind = 0.0;
+                self.settle(self.head_tau());
             }
             None => {}
         }
@@ -484,8 +486,7 @@ impl Runner {
         };
         // At the head of an open run, or of a figure still being computed: follow the head.
         self.view = if f >= 1.0 && (self.length == 0 || self.computing()) {
-            self.target = self.head_tau();
-            self.behind = 0.0;
+            self.settle(self.head_tau());
             None
         } else {
             Some(f * self.head_tau())
@@ -527,8 +528,7 @@ impl Runner {
             chain_shape::advance_until(run, shape.as_mut(), tau, max_steps);
         }
         self.view = None;
-        self.target = tau.min(self.head_tau());
-        self.behind = 0.0;
+        self.settle(tau.min(self.head_tau()));
     }
 
     /// Advances every run by `steps` at the head at once (benchmarks, tests); an open run's
@@ -540,8 +540,7 @@ impl Runner {
         if self.length == 0 {
             self.view = None;
         }
-        self.target = self.head_tau();
-        self.behind = 0.0;
+        self.settle(self.head_tau());
     }
 
     /// Where the cursor is, as a fraction of the recording (0 at the release, also before
